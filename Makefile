@@ -1,0 +1,39 @@
+# reportgen — two commands set everything up on a fresh machine:
+#   make report   (default scenario -> out/<name>/report.html + report.pdf)
+#   make test     (the whole test suite)
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+SCENARIO ?= scenarios/manning1975_sdof.yaml
+OUT    ?= out/$(basename $(notdir $(SCENARIO)))
+
+.PHONY: report test bench clean venv validate
+
+venv: $(STAMP)
+
+# The virtual environment is built from the project's own files only:
+# pyproject.toml (exact pins) and constraints.txt (every transitive pin).
+$(STAMP): pyproject.toml constraints.txt
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[test]'
+	touch $(STAMP)
+
+report: $(STAMP)
+	$(VENV)/bin/reportgen report $(SCENARIO) -o $(OUT)
+
+validate: $(STAMP)
+	$(VENV)/bin/reportgen validate scenarios/*.yaml
+
+test: $(STAMP)
+	$(PY) -m pytest
+
+bench: $(STAMP)
+	$(PY) benchmarks/run.py
+
+clean:
+	rm -rf out .pytest_cache .hypothesis build *.egg-info
+	find . -name __pycache__ -type d -prune -exec rm -rf {} +
+
+distclean: clean
+	rm -rf $(VENV)

@@ -1,0 +1,3 @@
+from reportgen.cli import main
+import sys
+sys.exit(main())

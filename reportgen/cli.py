@@ -1,0 +1,98 @@
+"""Command line: ``reportgen report|compute|validate|schema``.
+
+Exit status: 0 success, 2 bad input (one line on stderr, no traceback, no
+output written), 1 any other failure (also one line), 130 interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import signal
+import sys
+from pathlib import Path
+
+from reportgen import __version__
+
+EXIT_BAD_INPUT = 2
+
+
+def _terminate(signum, frame):  # pragma: no cover - exercised by a subprocess test
+    raise KeyboardInterrupt
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="reportgen", description="Reproducible floating-slab / floating-tie track design reports.")
+    p.add_argument("--version", action="version", version=f"reportgen {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("report", help="compute and render HTML + PDF + data into OUTDIR")
+    r.add_argument("scenario")
+    r.add_argument("-o", "--out", required=True, help="output directory (replaced atomically)")
+    c = sub.add_parser("compute", help="run the calculation only and write results.json")
+    c.add_argument("scenario")
+    c.add_argument("-o", "--out", required=True, help="results JSON file ('-' for stdout)")
+    v = sub.add_parser("validate", help="check scenario files; print one line per file")
+    v.add_argument("scenarios", nargs="+")
+    sub.add_parser("schema", help="print the scenario JSON Schema")
+    return p
+
+
+def _run(args) -> int:
+    from reportgen import scenario as scn
+
+    if args.command == "schema":
+        sys.stdout.write(json.dumps(scn.json_schema(), indent=2, sort_keys=True) + "\n")
+        return 0
+    if args.command == "validate":
+        status = 0
+        for path in args.scenarios:
+            try:
+                sc, _ = scn.load(path)
+                print(f"{path}: ok ({sc.kind} '{sc.name}')")
+            except scn.ScenarioError as err:
+                print(str(err), file=sys.stderr)
+                status = EXIT_BAD_INPUT
+        return status
+
+    from reportgen.compute import compute
+    from reportgen.report.render import atomic_write_text, results_json
+
+    sc, text = scn.load(args.scenario)
+    results = compute(sc, text)
+    if args.command == "compute":
+        if args.out == "-":
+            sys.stdout.write(results_json(results))
+        else:
+            atomic_write_text(Path(args.out), results_json(results))
+        return 0
+    from reportgen.report.render import render_report
+
+    render_report(sc, results, text, Path(args.out))
+    print(f"wrote {args.out}/report.html, report.pdf, results.json")
+    return 0
+
+
+def main(argv=None) -> int:
+    """Entry point of the ``reportgen`` console script."""
+    from reportgen.scenario import ScenarioError
+    from reportgen.report.render import OutputError
+
+    args = _parser().parse_args(argv)
+    signal.signal(signal.SIGTERM, _terminate)
+    try:
+        return _run(args)
+    except ScenarioError as err:
+        print(str(err), file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except OutputError as err:
+        print(f"reportgen: {err}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("reportgen: interrupted; nothing was written", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # pragma: no cover
+        return 1
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Physics core: pure, vectorised, SI floats only. No I/O, no plotting, no units."""

@@ -1,0 +1,542 @@
+r"""Excitation spectra at the wheel/rail contact: flat force and micro-roughness.
+
+Micro-roughness model (§2.7 of [1], after its ref. [5])
+-------------------------------------------------------
+A combined wheel/rail roughness :math:`r(x)` (relative vertical displacement of
+the wheel centre and a rail reference axis, positive upwards) is traversed at
+train speed :math:`S`. With time dependence :math:`e^{-j\omega t}` the relative
+velocity is :math:`v = -j\omega r`, and the wheel (impedance :math:`z_w`) and
+the rail (driving-point impedance :math:`z_r`, eq. 2.18) are driven in series
+by this velocity source, so the contact force is
+:math:`q = v\,z_r z_w/(z_r + z_w)`. A temporal displacement spectrum follows from
+the wavenumber spectrum by :math:`G_r(\omega)\,d\omega = \Phi_r(k)\,dk`,
+:math:`k = \omega/S`, hence eq. 2.40 of [1]:
+
+.. math::
+
+    S_q(\omega) = \frac{\omega^2}{S}
+        \left|\frac{z_r z_w}{z_r + z_w}\right|^2 \Phi_r(k = \omega/S)
+    \qquad \text{(eq. 2.40)}
+
+Conventions used here (stated because [1] does not):
+
+* :math:`\Phi_r(k)` is the **one-sided displacement** roughness wavenumber
+  spectrum per unit angular wavenumber, [m^2/(rad/m)] = [m^3],
+  :math:`\overline{r^2} = \int_0^\infty \Phi_r\,dk`. ([1] calls it "the wavenumber
+  spectrum of the relative velocity"; that is dimensionally inconsistent with
+  the :math:`\omega^2` factor of eq. 2.40; see ``docs/errata_parts/excitation_field.md``.)
+* :math:`S_q(\omega)` is then one-sided per unit angular frequency
+  [N^2/(rad/s)]; the per-hertz density is :math:`S_q(f) = 2\pi S_q(\omega)`
+  [N^2/Hz] (:func:`psd_per_hz`). Units check:
+  [s^-2]/[m s^-1] x [N^2 s^2 m^-2] x [m^3] = [N^2 s].
+* impedances are force/velocity [N s/m] for :math:`e^{-j\omega t}`: a mass has
+  :math:`z = F/v = (-\omega^2 M x)/(-j\omega x) = -j\omega M` (eq. 2.41), a
+  spring :math:`z = jK/\omega` (the form of eq. 2.18).
+
+One-third-octave roughness levels
+---------------------------------
+A roughness level :math:`L_r` [dB re 1 µm] in a one-third-octave wavelength
+band is the band rms :math:`r_{rms} = 10^{-6}\,10^{L_r/20}` m (EN 15610 /
+ISO 3095 definition). The equivalent (band-mean) wavenumber PSD is the band
+mean square divided by the band width in angular wavenumber,
+
+.. math:: \Phi_r(k_c) = \frac{r_{rms}^2}{\Delta k},\qquad
+          k_c = 2\pi/\lambda_c,\qquad
+          \Delta k = k_c\,(G^{1/6} - G^{-1/6}) = 0.230768\,k_c
+
+with :math:`G = 10^{3/10}` (IEC 61260-1 base-10 bands in wavenumber).
+
+References
+----------
+.. [1] J.E. Manning, D.C. Hyland, G. Tocci, *Vibration Prediction Model for
+   Floating-Slab Rail Transit Track*, UMTA-MA-06-0025-75-13, US DOT, 1975.
+.. [2] ISO 3095:2013, *Acoustics - Railway applications - Measurement of noise
+   emitted by railbound vehicles*, 6.2.5 (rail roughness limit spectrum).
+.. [3] EN 15610:2009, *Railway applications - Noise emission - Rail roughness
+   measurement related to rolling noise generation* (roughness level
+   definition, dB re 1 µm, one-third-octave wavelength bands).
+.. [4] P.J. Remington, "Wheel/rail noise - Part IV: rolling noise", J. Sound
+   Vib. 46(3), 1976 (velocity-source contact model behind eq. 2.40).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from reportgen.models.bands import OCTAVE_RATIO, band_integral
+
+__all__ = [
+    "ROUGHNESS_REFERENCE",
+    "FORCE_REFERENCE",
+    "ISO3095_2013_RAIL_ROUGHNESS_LIMIT",
+    "flat_force_psd",
+    "flat_force_psd_from_rms",
+    "psd_per_hz",
+    "psd_per_rad_per_s",
+    "wheel_impedance",
+    "contact_impedance",
+    "force_psd_microroughness",
+    "force_psd_velocity_source",
+    "combine_roughness_levels",
+    "roughness_psd_from_band_levels",
+    "interpolate_roughness_psd",
+    "iso3095_limit_roughness_psd",
+    "force_psd_from_roughness_levels",
+    "force_band_levels_db",
+]
+
+#: Reference roughness for roughness levels, 1 µm [m] (EN 15610, ISO 3095).
+ROUGHNESS_REFERENCE = 1e-6
+
+#: Reference force for force levels, 1 N [N].
+FORCE_REFERENCE = 1.0
+
+#: ISO 3095:2013, 6.2.5: rail roughness limit spectrum for the reference test
+#: track, as (nominal one-third-octave wavelength [m], level [dB re 1 µm]),
+#: longest wavelength first, 0.4 m down to 0.00315 m.
+#:
+#: .. warning:: These values were NOT checked against the text of the
+#:    standard. They are transcribed from a secondary source (the
+#:    documentation of the open-source ``phonometry`` package, which cites
+#:    ISO 3095 6.2.5) and agree with the author's recollection of the shape of
+#:    the limit (about +2 dB per one-third octave at long wavelengths, 0.6 dB
+#:    per one-third octave below 2.5 cm). Verify against ISO 3095:2013 before
+#:    using them for a compliance statement.
+ISO3095_2013_RAIL_ROUGHNESS_LIMIT = (
+    (0.4, 17.1),
+    (0.315, 15.0),
+    (0.25, 13.0),
+    (0.2, 11.0),
+    (0.16, 9.0),
+    (0.125, 7.0),
+    (0.1, 4.9),
+    (0.08, 2.9),
+    (0.063, 0.9),
+    (0.05, -1.1),
+    (0.04, -3.2),
+    (0.0315, -5.0),
+    (0.025, -5.6),
+    (0.02, -6.2),
+    (0.016, -6.8),
+    (0.0125, -7.4),
+    (0.01, -8.0),
+    (0.008, -8.6),
+    (0.0063, -9.2),
+    (0.005, -9.8),
+    (0.004, -10.4),
+    (0.00315, -11.0),
+)
+
+_THIRD_OCTAVE_RELATIVE_WIDTH = OCTAVE_RATIO ** (1.0 / 6.0) - OCTAVE_RATIO ** (-1.0 / 6.0)
+
+
+def flat_force_psd(frequency_hz, psd=1.0):
+    r"""Flat (white) force spectrum, the first excitation of §2.6.1 of [1].
+
+    Parameters
+    ----------
+    frequency_hz : array_like
+        Frequency [Hz].
+    psd : float
+        One-sided force spectral density [N^2/Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`S_q(f)` = ``psd`` at every frequency [N^2/Hz].
+
+    Examples
+    --------
+    >>> flat_force_psd([1.0, 10.0], 2.0).tolist()
+    [2.0, 2.0]
+    """
+    return np.full(np.shape(frequency_hz), float(psd))
+
+
+def flat_force_psd_from_rms(rms_force, f_low_hz, f_high_hz):
+    r"""Level of a flat force PSD with a given rms over a band.
+
+    :math:`S_q = F_{rms}^2 / (f_2 - f_1)`.
+
+    Parameters
+    ----------
+    rms_force : float
+        Rms force in the band [N].
+    f_low_hz, f_high_hz : float
+        Band limits [Hz].
+
+    Returns
+    -------
+    float
+        One-sided force PSD [N^2/Hz].
+
+    Examples
+    --------
+    >>> flat_force_psd_from_rms(10.0, 0.0, 100.0)
+    1.0
+    """
+    return float(rms_force) ** 2 / (float(f_high_hz) - float(f_low_hz))
+
+
+def psd_per_hz(psd_per_rad_s):
+    r"""Convert a one-sided PSD per (rad/s) to per Hz: :math:`S(f) = 2\pi S(\omega)`.
+
+    Parameters
+    ----------
+    psd_per_rad_s : array_like
+        Spectral density [unit^2/(rad/s)].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Spectral density [unit^2/Hz].
+    """
+    return 2.0 * np.pi * np.asarray(psd_per_rad_s)
+
+
+def psd_per_rad_per_s(psd_hz):
+    r"""Convert a one-sided PSD per Hz to per (rad/s): :math:`S(\omega) = S(f)/(2\pi)`.
+
+    Parameters
+    ----------
+    psd_hz : array_like
+        Spectral density [unit^2/Hz].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Spectral density [unit^2/(rad/s)].
+    """
+    return np.asarray(psd_hz) / (2.0 * np.pi)
+
+
+def wheel_impedance(frequency_hz, mass):
+    r"""Wheel impedance as a rigid mass, eq. 2.41 of [1]: :math:`z_w = -j\omega M`.
+
+    For :math:`e^{-j\omega t}`, :math:`F = M\ddot x = -\omega^2 M x` and
+    :math:`v = -j\omega x`, so :math:`F/v = -j\omega M`. [1] recommends it above
+    roughly 50 Hz; ``M`` is wheel, bearing and equivalent axle mass per wheel
+    (unsprung mass per wheel).
+
+    Parameters
+    ----------
+    frequency_hz : array_like
+        Frequency [Hz].
+    mass : float
+        Unsprung mass per wheel [kg].
+
+    Returns
+    -------
+    numpy.ndarray or complex
+        Impedance force/velocity [N s/m].
+
+    Examples
+    --------
+    >>> complex(wheel_impedance(1.0 / (2.0 * np.pi), 500.0))
+    -500j
+    """
+    return -1j * 2.0 * np.pi * np.asarray(frequency_hz, dtype=float) * float(mass)
+
+
+def contact_impedance(rail_impedance, wheel_impedance_):
+    r"""Series combination :math:`z_r z_w / (z_r + z_w)` of eq. 2.40 of [1] [N s/m].
+
+    ``wheel_impedance_ = inf`` gives the velocity-source limit ``z_r``
+    (eq. 2.42).
+
+    Parameters
+    ----------
+    rail_impedance : array_like of complex
+        Rail driving-point impedance :math:`z_r` [N s/m].
+    wheel_impedance_ : array_like of complex
+        Wheel impedance :math:`z_w` [N s/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Contact impedance [N s/m].
+
+    Examples
+    --------
+    >>> complex(contact_impedance(2.0 + 0j, 2.0 + 0j))
+    (1+0j)
+    """
+    zr = np.asarray(rail_impedance, dtype=complex)
+    zw = np.asarray(wheel_impedance_, dtype=complex)
+    with np.errstate(invalid="ignore"):
+        z = zr * zw / (zr + zw)
+    return np.where(np.isinf(zw), zr, z)
+
+
+def force_psd_microroughness(frequency_hz, rail_impedance, speed, roughness_psd, wheel_mass=np.inf):
+    r"""Contact force PSD for micro-roughness excitation, eq. 2.40 with eq. 2.41 of [1].
+
+    .. math::
+
+        S_q(\omega) = \frac{\omega^2}{S}\left|\frac{z_r z_w}{z_r + z_w}\right|^2
+        \Phi_r(\omega/S),\qquad z_w = -j\omega M
+
+    returned per hertz, :math:`S_q(f) = 2\pi S_q(\omega)`.
+
+    Parameters
+    ----------
+    frequency_hz : array_like
+        Frequency [Hz].
+    rail_impedance : array_like of complex
+        Rail driving-point impedance :math:`z_r(f)` [N s/m] (eq. 2.18, from the
+        coupled rail/slab model).
+    speed : float
+        Train speed :math:`S` [m/s], > 0.
+    roughness_psd : array_like
+        One-sided displacement roughness wavenumber PSD evaluated at
+        :math:`k = 2\pi f/S` [m^2/(rad/m)].
+    wheel_mass : float
+        Unsprung mass per wheel :math:`M` [kg]; ``inf`` (default) gives the
+        velocity-source limit eq. 2.42.
+
+    Returns
+    -------
+    numpy.ndarray
+        One-sided contact force PSD [N^2/Hz].
+
+    Examples
+    --------
+    :math:`\omega = 1`, :math:`S = 2`, :math:`z_r = 3`, :math:`\Phi_r = 4`:
+    :math:`S_q(\omega) = 1/2 \cdot 9 \cdot 4 = 18` N^2/(rad/s), i.e. 36π N^2/Hz.
+
+    >>> float(force_psd_microroughness(1 / (2 * np.pi), 3.0, 2.0, 4.0) / np.pi)
+    36.0
+    """
+    f = np.asarray(frequency_hz, dtype=float)
+    omega = 2.0 * np.pi * f
+    zw = np.inf if np.isinf(wheel_mass) else wheel_impedance(f, wheel_mass)
+    zc = contact_impedance(rail_impedance, zw)
+    s_omega = omega**2 / float(speed) * np.abs(zc) ** 2 * np.asarray(roughness_psd, dtype=float)
+    return psd_per_hz(s_omega)
+
+
+def force_psd_velocity_source(frequency_hz, rail_impedance, speed, roughness_psd):
+    r"""Velocity-source limit of eq. 2.40 (wheel mass -> infinity), eq. 2.42 of [1].
+
+    :math:`S_q(\omega) \approx (\omega^2/S)\,|z_r|^2\,\Phi_r(\omega/S)`, returned
+    per hertz [N^2/Hz]; arguments as :func:`force_psd_microroughness`.
+
+    Returns
+    -------
+    numpy.ndarray
+        One-sided contact force PSD [N^2/Hz].
+    """
+    return force_psd_microroughness(frequency_hz, rail_impedance, speed, roughness_psd, np.inf)
+
+
+def combine_roughness_levels(*levels_db):
+    r"""Combined (wheel + rail) roughness level, energy sum of incoherent spectra.
+
+    :math:`L = 10\log_{10}\sum_i 10^{L_i/10}` [dB re 1 µm] (ISO 3095 / EN 15610
+    practice for combined roughness of independent surfaces).
+
+    Parameters
+    ----------
+    *levels_db : array_like
+        Roughness levels in the same bands [dB re 1 µm].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Combined level [dB re 1 µm].
+
+    Examples
+    --------
+    >>> round(float(combine_roughness_levels(0.0, 0.0)), 6)
+    3.0103
+    """
+    return 10.0 * np.log10(sum(10.0 ** (np.asarray(l, dtype=float) / 10.0) for l in levels_db))
+
+
+def _exact_wavelength(wavelength_m):
+    """Snap nominal one-third-octave wavelengths to the exact base-10 series 10^(x/10) m."""
+    x = np.rint(10.0 * np.log10(np.asarray(wavelength_m, dtype=float)))
+    return 10.0 ** (x / 10.0)
+
+
+def roughness_psd_from_band_levels(level_db, wavelength_m=None, wavenumber=None, exact_centres=True):
+    r"""Wavenumber PSD from one-third-octave roughness levels [m^2/(rad/m)].
+
+    :math:`\Phi_r(k_c) = r_{rms}^2/\Delta k` with
+    :math:`r_{rms}^2 = (10^{-6})^2\,10^{L_r/10}` m^2,
+    :math:`\Delta k = k_c (G^{1/6} - G^{-1/6})` (one-third octave in
+    wavenumber, IEC 61260-1 base-10 band edges). One-sided, per unit angular
+    wavenumber.
+
+    Parameters
+    ----------
+    level_db : array_like
+        Roughness level in each band, :math:`L_r` [dB re 1 µm].
+    wavelength_m : array_like, optional
+        Band-centre wavelengths :math:`\lambda_c` [m].
+    wavenumber : array_like, optional
+        Band-centre angular wavenumbers :math:`k_c = 2\pi/\lambda_c` [rad/m]
+        (give exactly one of ``wavelength_m`` and ``wavenumber``).
+    exact_centres : bool
+        If True (default), nominal wavelengths (0.315, 0.25, ... m) are first
+        replaced by the exact base-10 one-third-octave values
+        :math:`10^{x/10}` m (0.31623, 0.25119, ...). Use False for a user table
+        that is not on the standard series.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        Band-centre angular wavenumber [rad/m] and band-mean PSD [m^2/(rad/m)].
+
+    Examples
+    --------
+    0 dB at 0.1 m: 1 µm^2 over :math:`\Delta k = 0.2307676 \times 62.83185` rad/m.
+
+    >>> k, phi = roughness_psd_from_band_levels([0.0], wavelength_m=[0.1])
+    >>> round(float(k[0]), 4), round(float(phi[0]) * 1e14, 5)
+    (62.8319, 6.89677)
+    """
+    if (wavelength_m is None) == (wavenumber is None):
+        raise ValueError("give exactly one of wavelength_m and wavenumber")
+    if wavenumber is not None:
+        lam = 2.0 * np.pi / np.asarray(wavenumber, dtype=float)
+    else:
+        lam = np.asarray(wavelength_m, dtype=float)
+    if exact_centres:
+        lam = _exact_wavelength(lam)
+    k = 2.0 * np.pi / lam
+    ms = ROUGHNESS_REFERENCE**2 * 10.0 ** (np.asarray(level_db, dtype=float) / 10.0)
+    return k, ms / (k * _THIRD_OCTAVE_RELATIVE_WIDTH)
+
+
+def interpolate_roughness_psd(wavenumber, table_wavenumber, table_psd, fill_value=np.nan):
+    r"""Log-log interpolation of a tabulated roughness wavenumber PSD.
+
+    Straight lines between the band values on log-log axes. Outside the table
+    the result is ``fill_value`` (default NaN: the roughness is unknown there;
+    no extrapolation is made silently).
+
+    Parameters
+    ----------
+    wavenumber : array_like
+        Angular wavenumbers [rad/m], > 0.
+    table_wavenumber : array_like
+        Tabulated wavenumbers [rad/m] (any order).
+    table_psd : array_like
+        Tabulated PSD [m^2/(rad/m)], > 0.
+    fill_value : float
+        Value outside the tabulated range.
+
+    Returns
+    -------
+    numpy.ndarray
+        PSD [m^2/(rad/m)].
+
+    Examples
+    --------
+    >>> float(interpolate_roughness_psd(2.0, [1.0, 4.0], [16.0, 1.0]))
+    4.0
+    """
+    kt = np.asarray(table_wavenumber, dtype=float)
+    pt = np.asarray(table_psd, dtype=float)
+    order = np.argsort(kt)
+    lk, lp = np.log(kt[order]), np.log(pt[order])
+    k = np.asarray(wavenumber, dtype=float)
+    inside = (k >= kt.min() * (1 - 1e-12)) & (k <= kt.max() * (1 + 1e-12))
+    lkq = np.log(np.where(inside, k, kt[order][0]))
+    val = np.exp(np.interp(lkq, lk, lp))
+    return np.where(inside, val, fill_value)
+
+
+def iso3095_limit_roughness_psd(wavenumber, fill_value=np.nan):
+    r"""Wavenumber PSD of the ISO 3095:2013 rail roughness limit (see the warning
+    on :data:`ISO3095_2013_RAIL_ROUGHNESS_LIMIT`).
+
+    Band levels converted by :func:`roughness_psd_from_band_levels` and
+    interpolated by :func:`interpolate_roughness_psd`; defined for
+    :math:`2\pi/0.398 \le k \le 2\pi/0.00316` rad/m.
+
+    Parameters
+    ----------
+    wavenumber : array_like
+        Angular wavenumber [rad/m].
+    fill_value : float
+        Value outside the tabulated range.
+
+    Returns
+    -------
+    numpy.ndarray
+        PSD [m^2/(rad/m)].
+    """
+    lam, lev = np.array(ISO3095_2013_RAIL_ROUGHNESS_LIMIT).T
+    kt, pt = roughness_psd_from_band_levels(lev, wavelength_m=lam)
+    return interpolate_roughness_psd(wavenumber, kt, pt, fill_value)
+
+
+def force_psd_from_roughness_levels(
+    frequency_hz, rail_impedance, speed, level_db, wavelength_m, wheel_mass=np.inf, fill_value=np.nan
+):
+    r"""Absolute contact force PSD from one-third-octave roughness levels and speed.
+
+    Chains :func:`roughness_psd_from_band_levels`,
+    :func:`interpolate_roughness_psd` at :math:`k = 2\pi f/S` and
+    :func:`force_psd_microroughness` (eq. 2.40/2.41 of [1]).
+
+    Parameters
+    ----------
+    frequency_hz : array_like
+        Frequency [Hz].
+    rail_impedance : array_like of complex
+        Rail driving-point impedance at ``frequency_hz`` [N s/m].
+    speed : float
+        Train speed [m/s].
+    level_db : array_like
+        Combined roughness levels [dB re 1 µm].
+    wavelength_m : array_like
+        Nominal band-centre wavelengths of ``level_db`` [m].
+    wheel_mass : float
+        Unsprung mass per wheel [kg] (``inf``: velocity source, eq. 2.42).
+    fill_value : float
+        Force PSD where the roughness table does not cover :math:`k = 2\pi f/S`.
+
+    Returns
+    -------
+    numpy.ndarray
+        One-sided contact force PSD [N^2/Hz].
+    """
+    f = np.asarray(frequency_hz, dtype=float)
+    kt, pt = roughness_psd_from_band_levels(level_db, wavelength_m=wavelength_m)
+    phi = interpolate_roughness_psd(2.0 * np.pi * f / float(speed), kt, pt, np.nan)
+    s = force_psd_microroughness(f, rail_impedance, speed, phi, wheel_mass)
+    return np.where(np.isnan(phi), fill_value, s)
+
+
+def force_band_levels_db(frequency_hz, force_psd, lower_hz, upper_hz):
+    r"""Band force levels :math:`10\log_{10}(\int_{f_1}^{f_2} S_q\,df / F_0^2)` [dB re 1 N].
+
+    Band energy by :func:`reportgen.models.bands.band_integral` (power-law
+    interpolation between samples).
+
+    Parameters
+    ----------
+    frequency_hz : array_like, shape (N,)
+        Sample frequencies [Hz].
+    force_psd : array_like, shape (..., N)
+        One-sided force PSD [N^2/Hz].
+    lower_hz, upper_hz : array_like, shape (M,)
+        Band edges [Hz].
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., M)
+        Band levels [dB re 1 N] (band rms force re 1 N).
+
+    Examples
+    --------
+    >>> f = np.array([10.0, 20.0])
+    >>> float(force_band_levels_db(f, np.full(2, 1.0), [10.0], [20.0])[0])
+    10.0
+    """
+    e = band_integral(frequency_hz, force_psd, lower_hz, upper_hz)
+    with np.errstate(divide="ignore"):  # an empty band is -inf dB, not an error
+        return 10.0 * np.log10(e / FORCE_REFERENCE**2)

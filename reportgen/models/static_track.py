@@ -1,0 +1,934 @@
+r"""Static design checks for floating-slab and floating-tie track.
+
+Static (:math:`\omega = 0`) response of a rail to the wheel loads of a train,
+from the theory of beams on an elastic (Winkler) foundation [2]_:
+
+* single rail on a continuous foundation of modulus :math:`k` [N/m^2]
+  (Hetényi 1946, Ch. II, §7 "concentrated force"):
+
+  .. math::
+
+      \beta = \left(\frac{k}{4EI}\right)^{1/4}, \quad
+      w(x) = \frac{P\beta}{2k} e^{-\beta|x|}(\cos\beta|x| + \sin\beta|x|),
+      \quad
+      M(x) = \frac{P}{4\beta} e^{-\beta|x|}(\cos\beta|x| - \sin\beta|x|)
+
+  and superposition of the wheels of a train;
+* floating ties: fastener and tie pad in series (the tie mass is irrelevant
+  statically);
+* floating slab: rail on fasteners on a slab beam on its supports (two-layer
+  model), solved exactly by a numerical inverse Fourier transform at
+  :math:`\omega = 0`, with the sign convention of eq. 2.10 of [1]_.
+
+plus the design rules of §4 of [1]_: support stiffness including the air
+trapped under the slab, mass per length for a target resonance (8 to 25 Hz).
+
+Sign convention: loads and deflections positive downward; moments positive
+sagging (tension at the rail foot under a wheel).
+
+Two-rail slab in a single-rail model
+------------------------------------
+The slab carries both rails. :func:`two_layer_rail_deflection` represents this
+by a *width fraction* :math:`\chi` of the slab that works with the modelled
+rail: the slab beam has bending stiffness :math:`\chi D L` and support
+stiffness :math:`\chi K_s L` per unit length.
+
+* ``width_fraction=0.5`` (default): both rails carry equal wheel loads at the
+  same :math:`x` (an axle) and the slab cross-section stays straight (first
+  cross-mode, :math:`n = 1`, :math:`\gamma_1 = 0`, eq. 2.4 of [1]_). The
+  slab under two rails each loaded by :math:`P` is then exactly the half slab
+  under one rail loaded by :math:`P`. This is the design case.
+* ``width_fraction=1.0``: only the modelled rail is loaded and the whole slab
+  works with it (rocking and cross bending ignored): the 1975 single-rail
+  dynamic model of §2.2. It under-estimates the static deflection of a real
+  axle load by up to a factor two in the slab part and is *not* conservative.
+
+References
+----------
+.. [1] J.E. Manning, D.C. Hyland, G. Tocci, *Vibration Prediction Model for
+   Floating-Slab Rail Transit Track*, UMTA-MA-06-0025-75-13, US DOT, 1975.
+.. [2] M. Hetényi, *Beams on Elastic Foundation*, University of Michigan
+   Press, 1946, Ch. II (infinite beam under a concentrated force).
+.. [3] L.E. Kinsler, A.R. Frey, *Fundamentals of Acoustics*, 2nd ed., Wiley,
+   1962, §8.2 (adiabatic bulk modulus of air :math:`\rho_0 c_0^2 = \gamma p_0`),
+   and L.L. Beranek, *Acoustics*, McGraw-Hill, 1954, §3.3 (acoustic compliance
+   of an enclosed air volume, :math:`C = V/(\gamma p_0)`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import integrate
+
+__all__ = [
+    "CheckResult",
+    "winkler_beta",
+    "winkler_deflection",
+    "winkler_moment",
+    "axle_positions",
+    "train_deflection",
+    "train_moment",
+    "train_extremes",
+    "bending_stress",
+    "series_stiffness",
+    "floating_tie_foundation_modulus",
+    "two_layer_effective_modulus",
+    "two_layer_rail_deflection",
+    "two_layer_rail_moment",
+    "air_layer_stiffness",
+    "support_stiffness_with_air",
+    "mass_for_resonance",
+    "check_max",
+    "check_deflection",
+    "check_bending_stress",
+    "check_resonance_band",
+]
+
+#: Ratio of specific heats of air [-].
+GAMMA_AIR = 1.4
+#: Standard atmospheric pressure [Pa].
+P_ATM = 101325.0
+
+
+@dataclass(frozen=True)
+class CheckResult:
+    """Outcome of one design check.
+
+    Attributes
+    ----------
+    name : str
+        Short identifier of the check.
+    value : float
+        Computed value [SI unit of the check].
+    limit : float
+        Limit it is compared with [same unit]; for band checks the violated
+        (or nearest) band edge.
+    passed : bool
+        True if the check is satisfied.
+    reason : str
+        One-line human-readable explanation.
+    """
+
+    name: str
+    value: float
+    limit: float
+    passed: bool
+    reason: str
+
+
+# ---------------------------------------------------------------------------
+# Single rail on a Winkler foundation (Hetényi 1946)
+# ---------------------------------------------------------------------------
+
+
+def winkler_beta(bending_stiffness, foundation_modulus):
+    r"""Characteristic wavenumber of a beam on a Winkler foundation.
+
+    :math:`\beta = (k / 4EI)^{1/4}` (Hetényi 1946, Ch. II, eq. 2 [2]_).
+
+    Parameters
+    ----------
+    bending_stiffness : array_like
+        :math:`EI` of the beam [N m^2].
+    foundation_modulus : array_like
+        :math:`k`, foundation stiffness per unit length of beam [N/m^2].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        :math:`\beta` [1/m].
+
+    Examples
+    --------
+    >>> float(winkler_beta(1.0, 4.0))
+    1.0
+    """
+    return (np.asarray(foundation_modulus, dtype=float)
+            / (4.0 * np.asarray(bending_stiffness, dtype=float))) ** 0.25
+
+
+def winkler_deflection(x, load, bending_stiffness, foundation_modulus):
+    r"""Deflection of an infinite beam on a Winkler foundation under a point load.
+
+    .. math::
+
+        w(x) = \frac{P\beta}{2k} e^{-\beta|x|}(\cos\beta|x| + \sin\beta|x|)
+
+    (Hetényi 1946, Ch. II, §7, eq. 11 [2]_). Maximum
+    :math:`w_0 = P\beta/(2k)` under the load.
+
+    Parameters
+    ----------
+    x : array_like
+        Distance from the load [m].
+    load : array_like
+        :math:`P`, point load, positive downward [N].
+    bending_stiffness : array_like
+        :math:`EI` [N m^2].
+    foundation_modulus : array_like
+        :math:`k` [N/m^2].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Deflection, positive downward [m].
+
+    Examples
+    --------
+    With :math:`EI = 1/4` and :math:`k = 1`, :math:`\beta = 1` and
+    :math:`w_0 = P/2`:
+
+    >>> float(winkler_deflection(0.0, 2.0, 0.25, 1.0))
+    1.0
+    >>> round(float(winkler_deflection(np.pi, 2.0, 0.25, 1.0)), 10)
+    -0.0432139183
+    """
+    k = np.asarray(foundation_modulus, dtype=float)
+    beta = winkler_beta(bending_stiffness, k)
+    bx = beta * np.abs(np.asarray(x, dtype=float))
+    return np.asarray(load) * beta / (2.0 * k) * np.exp(-bx) * (np.cos(bx) + np.sin(bx))
+
+
+def winkler_moment(x, load, bending_stiffness, foundation_modulus):
+    r"""Bending moment of an infinite beam on a Winkler foundation, point load.
+
+    .. math::
+
+        M(x) = \frac{P}{4\beta} e^{-\beta|x|}(\cos\beta|x| - \sin\beta|x|)
+
+    (Hetényi 1946, Ch. II, §7, eq. 11 [2]_). Maximum (sagging)
+    :math:`M_0 = P/(4\beta)` under the load, greatest hogging
+    :math:`-P e^{-\pi/2}/(4\beta)` at :math:`\beta|x| = \pi/2`.
+
+    Parameters
+    ----------
+    x : array_like
+        Distance from the load [m].
+    load : array_like
+        :math:`P`, positive downward [N].
+    bending_stiffness : array_like
+        :math:`EI` [N m^2].
+    foundation_modulus : array_like
+        :math:`k` [N/m^2].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Moment, positive sagging [N m].
+
+    Examples
+    --------
+    >>> float(winkler_moment(0.0, 4.0, 0.25, 1.0))
+    1.0
+    """
+    beta = winkler_beta(bending_stiffness, foundation_modulus)
+    bx = beta * np.abs(np.asarray(x, dtype=float))
+    return np.asarray(load) / (4.0 * beta) * np.exp(-bx) * (np.cos(bx) - np.sin(bx))
+
+
+# ---------------------------------------------------------------------------
+# Trains
+# ---------------------------------------------------------------------------
+
+
+def axle_positions(axle_spacing, truck_centres, car_length, n_cars):
+    r"""Axle positions of a train of identical two-truck, two-axle cars.
+
+    Each car of length :math:`L_c` carries two trucks whose centres are
+    :math:`s_t` apart, symmetric about the car middle; each truck has two axles
+    :math:`a` apart (the "truck wheel-to-wheel distance" of Fig. 3.14 of
+    [1]_). The distance between the centres of neighbouring trucks of adjoining
+    cars is then :math:`L_c - s_t`.
+
+    Parameters
+    ----------
+    axle_spacing : float
+        :math:`a`, axle spacing within a truck [m].
+    truck_centres : float
+        :math:`s_t`, distance between the truck centres of one car [m].
+    car_length : float
+        :math:`L_c`, car length over couplers [m].
+    n_cars : int
+        Number of cars.
+
+    Returns
+    -------
+    numpy.ndarray
+        Sorted axle positions from the front of the first car [m],
+        shape ``(4 * n_cars,)``.
+
+    Examples
+    --------
+    >>> axle_positions(2.0, 10.0, 20.0, 2).tolist()
+    [4.0, 6.0, 14.0, 16.0, 24.0, 26.0, 34.0, 36.0]
+    """
+    n_cars = int(n_cars)
+    if n_cars < 1:
+        raise ValueError("n_cars must be >= 1")
+    if not 0.0 <= axle_spacing <= truck_centres <= car_length:
+        raise ValueError("need 0 <= axle_spacing <= truck_centres <= car_length")
+    half = 0.5 * car_length
+    in_car = np.array([half - 0.5 * truck_centres - 0.5 * axle_spacing,
+                       half - 0.5 * truck_centres + 0.5 * axle_spacing,
+                       half + 0.5 * truck_centres - 0.5 * axle_spacing,
+                       half + 0.5 * truck_centres + 0.5 * axle_spacing])
+    pos = (np.arange(n_cars)[:, None] * car_length + in_car[None, :]).ravel()
+    return np.sort(pos)
+
+
+def _wheel_loads(axle_loads, n_axles):
+    loads = np.broadcast_to(np.asarray(axle_loads, dtype=float), (n_axles,))
+    return 0.5 * loads
+
+
+def train_deflection(x, positions, axle_loads, bending_stiffness,
+                     foundation_modulus):
+    r"""Rail deflection under a train: superposition of Hetényi point loads.
+
+    :math:`w(x) = \sum_i w_H(x - x_i; P_i)` with the wheel load
+    :math:`P_i = Q_i/2` (axle load shared equally by the two rails) and
+    :math:`w_H` from :func:`winkler_deflection` (Hetényi 1946, Ch. II [2]_).
+
+    Parameters
+    ----------
+    x : array_like
+        Positions along the rail [m].
+    positions : array_like
+        Axle positions [m], shape ``(n,)``.
+    axle_loads : array_like
+        Axle loads :math:`Q_i` [N], scalar or shape ``(n,)``.
+    bending_stiffness : float
+        :math:`EI` of one rail [N m^2].
+    foundation_modulus : float
+        :math:`k` per unit length of one rail [N/m^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        Deflection of one rail, positive downward [m], shape of ``x``.
+
+    Examples
+    --------
+    Two axles of 4 N (2 N wheels), :math:`\beta = 1`, 1 m apart, under the
+    first: :math:`1 + e^{-1}(\cos 1 + \sin 1)`:
+
+    >>> round(float(train_deflection(0.0, [0.0, 1.0], 4.0, 0.25, 1.0)), 12)
+    1.508325986
+    """
+    positions = np.atleast_1d(np.asarray(positions, dtype=float))
+    wheels = _wheel_loads(axle_loads, positions.size)
+    xx = np.asarray(x, dtype=float)
+    d = xx[..., None] - positions
+    return np.sum(winkler_deflection(d, wheels, bending_stiffness,
+                                     foundation_modulus), axis=-1)
+
+
+def train_moment(x, positions, axle_loads, bending_stiffness, foundation_modulus):
+    r"""Rail bending moment under a train (superposition, Hetényi 1946 [2]_).
+
+    :math:`M(x) = \sum_i M_H(x - x_i; Q_i/2)` with :math:`M_H` from
+    :func:`winkler_moment`.
+
+    Parameters
+    ----------
+    x : array_like
+        Positions along the rail [m].
+    positions : array_like
+        Axle positions [m].
+    axle_loads : array_like
+        Axle loads [N], scalar or one per axle.
+    bending_stiffness : float
+        :math:`EI` of one rail [N m^2].
+    foundation_modulus : float
+        :math:`k` per unit length of one rail [N/m^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        Moment, positive sagging [N m].
+
+    Examples
+    --------
+    Under the first of two 4 N wheels 1 m apart, :math:`\beta = 1`:
+    :math:`1 + e^{-1}(\cos 1 - \sin 1)`:
+
+    >>> round(float(train_moment(0.0, [0.0, 1.0], 8.0, 0.25, 1.0)), 12)
+    0.889206234693
+    """
+    positions = np.atleast_1d(np.asarray(positions, dtype=float))
+    wheels = _wheel_loads(axle_loads, positions.size)
+    d = np.asarray(x, dtype=float)[..., None] - positions
+    return np.sum(winkler_moment(d, wheels, bending_stiffness,
+                                 foundation_modulus), axis=-1)
+
+
+def train_extremes(positions, axle_loads, bending_stiffness, foundation_modulus,
+                   points_per_wavelength=256):
+    r"""Extreme rail deflection and moment under a train (Hetényi 1946 [2]_).
+
+    Evaluates :func:`train_deflection` and :func:`train_moment` on a grid
+    covering the train plus :math:`3\pi/\beta` either side, refined to
+    ``points_per_wavelength`` points per :math:`2\pi/\beta` and including the
+    axle positions themselves (where the sagging maxima occur).
+
+    Parameters
+    ----------
+    positions : array_like
+        Axle positions [m].
+    axle_loads : array_like
+        Axle loads [N].
+    bending_stiffness : float
+        :math:`EI` of one rail [N m^2].
+    foundation_modulus : float
+        :math:`k` per unit length of one rail [N/m^2].
+    points_per_wavelength : int, default 256
+        Grid density.
+
+    Returns
+    -------
+    dict
+        ``max_deflection`` [m], ``x_max_deflection`` [m], ``max_moment``
+        (sagging) [N m], ``x_max_moment`` [m], ``min_moment`` (most negative,
+        hogging) [N m], ``x_min_moment`` [m].
+
+    Examples
+    --------
+    >>> r = train_extremes([0.0], 2.0, 0.25, 1.0)
+    >>> float(r["max_deflection"]), float(r["max_moment"])
+    (0.5, 0.25)
+    """
+    positions = np.atleast_1d(np.asarray(positions, dtype=float))
+    beta = float(winkler_beta(bending_stiffness, foundation_modulus))
+    pad = 3.0 * np.pi / beta
+    lo, hi = positions.min() - pad, positions.max() + pad
+    n = int(np.ceil((hi - lo) * beta / (2.0 * np.pi) * points_per_wavelength)) + 1
+    x = np.union1d(np.linspace(lo, hi, n), positions)
+    w = train_deflection(x, positions, axle_loads, bending_stiffness,
+                         foundation_modulus)
+    m = train_moment(x, positions, axle_loads, bending_stiffness,
+                     foundation_modulus)
+    iw, imax, imin = np.argmax(w), np.argmax(m), np.argmin(m)
+    return {"max_deflection": w[iw], "x_max_deflection": x[iw],
+            "max_moment": m[imax], "x_max_moment": x[imax],
+            "min_moment": m[imin], "x_min_moment": x[imin]}
+
+
+def bending_stress(moment, section_modulus):
+    r"""Extreme-fibre bending stress :math:`\sigma = M/Z` (engineering beam theory).
+
+    Parameters
+    ----------
+    moment : array_like
+        Bending moment [N m].
+    section_modulus : array_like
+        :math:`Z = I/c` of the rail section for the fibre considered [m^3].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Stress [Pa].
+
+    Examples
+    --------
+    >>> float(bending_stress(1.0e4, 2.0e-4))
+    50000000.0
+    """
+    return np.asarray(moment, dtype=float) / np.asarray(section_modulus, dtype=float)
+
+
+# ---------------------------------------------------------------------------
+# Foundation moduli
+# ---------------------------------------------------------------------------
+
+
+def series_stiffness(*stiffnesses):
+    r"""Stiffness of springs in series, :math:`1/k = \sum_i 1/k_i`.
+
+    ``numpy.inf`` is allowed (rigid element).
+
+    Parameters
+    ----------
+    *stiffnesses : array_like
+        Stiffnesses in a common unit (e.g. [N/m^2]).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Series stiffness [same unit].
+
+    Examples
+    --------
+    >>> float(series_stiffness(2.0, 2.0)), float(series_stiffness(3.0, np.inf))
+    (1.0, 3.0)
+    """
+    return 1.0 / sum(1.0 / np.asarray(k, dtype=float) for k in stiffnesses)
+
+
+def floating_tie_foundation_modulus(fastener_stiffness, pad_stiffness_per_tie,
+                                    tie_spacing, rails_per_tie=2):
+    r"""Foundation modulus of one rail on floating ties (static).
+
+    Fastener and tie pad act in series; the tie mass does not enter a static
+    calculation. The pad of one tie is smeared along the track and shared by
+    the rails on the tie (a rigid tie loaded equally by both wheels of an
+    axle):
+
+    .. math::
+
+        k = \left(\frac{1}{K_r} + \frac{n_r\, a}{k_{pad}}\right)^{-1}
+
+    (springs in series; Hetényi 1946, Ch. I, continuous support of discrete
+    springs smeared over their spacing [2]_; the smearing is valid when the
+    tie spacing is small compared with :math:`1/\beta`).
+
+    Parameters
+    ----------
+    fastener_stiffness : array_like
+        :math:`K_r`, fastener stiffness per unit length of rail [N/m^2]
+        (fastener stiffness per fastener divided by the fastener spacing).
+    pad_stiffness_per_tie : array_like
+        :math:`k_{pad}`, vertical stiffness of the pads under one tie [N/m].
+    tie_spacing : array_like
+        :math:`a`, tie spacing along the track [m].
+    rails_per_tie : int, default 2
+        :math:`n_r`, rails sharing the pad of one tie.
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Foundation modulus per unit length of one rail [N/m^2].
+
+    Examples
+    --------
+    >>> float(floating_tie_foundation_modulus(2.0e7, 4.0e7, 1.0))
+    10000000.0
+    """
+    k_pad = np.asarray(pad_stiffness_per_tie, dtype=float) / (
+        rails_per_tie * np.asarray(tie_spacing, dtype=float))
+    return series_stiffness(fastener_stiffness, k_pad)
+
+
+def two_layer_effective_modulus(k, fastener_stiffness, slab_bending_stiffness,
+                                slab_width, slab_support_stiffness,
+                                width_fraction=0.5):
+    r"""Wavenumber-dependent support of the rail by fasteners on a slab beam.
+
+    Static (:math:`\omega = 0`) limit of the chained rail-slab model of [1]_
+    (eq. 2.35 structure, first cross-mode):
+
+    .. math::
+
+        k_{eff}(k) = \left(\frac{1}{K_r} + \frac{1}{\chi L (D k^4 + K_s)}\right)^{-1}
+
+    Parameters
+    ----------
+    k : array_like
+        Wavenumber along the track [rad/m].
+    fastener_stiffness : float
+        :math:`K_r` per unit length of rail [N/m^2]; ``inf`` allowed.
+    slab_bending_stiffness : float
+        :math:`D` per unit width [N m]; ``inf`` allowed.
+    slab_width : float
+        :math:`L` [m].
+    slab_support_stiffness : float
+        :math:`K_s` per unit area [N/m^3]; ``inf`` allowed.
+    width_fraction : float, default 0.5
+        :math:`\chi`, share of the slab working with the modelled rail (see
+        module notes: 0.5 = both rails equally loaded).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        :math:`k_{eff}` [N/m^2].
+
+    Examples
+    --------
+    >>> float(two_layer_effective_modulus(0.0, 2.0, 1.0, 2.0, 1.0, 1.0))
+    1.0
+    """
+    k = np.asarray(k, dtype=float)
+    with np.errstate(invalid="ignore"):  # inf * 0 at k = 0 for a rigid slab
+        bend = np.where(k == 0.0, 0.0, slab_bending_stiffness * k**4)
+    slab = width_fraction * slab_width * (bend + slab_support_stiffness)
+    with np.errstate(divide="ignore"):
+        return series_stiffness(fastener_stiffness, slab)
+
+
+def _inverse_ft_even(fun, x, upper):
+    """(1/pi) * int_0^upper fun(u) cos(u x) du for each x (QUADPACK QAGS/QAWO).
+
+    ``fun`` must be negligible beyond ``upper``. The absolute tolerance is set
+    relative to int |fun| so that tiny far-field values do not stall QUADPACK.
+    """
+    x = np.asarray(x, dtype=float)
+    out = np.empty(x.shape)
+    norm = integrate.quad(lambda u: abs(fun(u)), 0.0, upper, limit=400)[0]
+    eps = 1e-13 * norm
+    for idx, xi in np.ndenumerate(np.abs(x)):
+        if xi == 0.0:
+            val = integrate.quad(fun, 0.0, upper, limit=400, epsabs=eps,
+                                 epsrel=1e-12)[0]
+        else:
+            val = integrate.quad(fun, 0.0, upper, weight="cos", wvar=xi,
+                                 limit=2000, epsabs=eps, epsrel=1e-12)[0]
+        out[idx] = val / np.pi
+    return out if out.ndim else float(out)
+
+
+def _two_layer(x, load, ei, k_r, d, width, k_s, chi, moment):
+    """Two-layer static response = Hetényi reference + numerical correction.
+
+    The reference is Hetényi's beam on the large-k limit of k_eff (K_r), or,
+    for rigid fasteners, the exact composite beam (EI + chi D L on chi K_s L).
+    The correction integrand decays like k^-12, so QUADPACK converges fast.
+    """
+    ei, k_r = float(ei), float(k_r)
+    if np.isinf(k_r):
+        ei_ref, k_ref = ei + chi * width * d, chi * width * k_s
+    else:
+        ei_ref, k_ref = ei, k_r
+    x = np.asarray(x, dtype=float)
+    if moment:
+        ref = winkler_moment(x, load, ei_ref, k_ref)
+    else:
+        ref = winkler_deflection(x, load, ei_ref, k_ref)
+    if np.isinf(k_r) or np.isinf(d) or np.isinf(k_s):
+        return ref if ref.ndim else float(ref)  # reference is exact
+    scale = float(winkler_beta(ei_ref, k_ref))
+
+    def corr(u):
+        kk = u * scale
+        slab = chi * width * (d * kk**4 + k_s)
+        k_eff = k_r * slab / (k_r + slab)
+        # 1/(EI k^4 + k_eff) - 1/(EI k^4 + K_r); K_r - k_eff = K_r^2/(K_r + slab)
+        g = (k_r**2 / (k_r + slab)) / ((ei * kk**4 + k_eff) * (ei * kk**4 + k_r))
+        return g * ei * kk**2 if moment else g
+
+    # the correction decays at least as u**-8 (u**-6 for the moment with D = 0)
+    # relative to its u ~ 1 value: truncating at u = 64 costs < 2e-11.
+    val = _inverse_ft_even(corr, x * scale, 64.0)
+    return ref + float(load) * scale * val
+
+
+def two_layer_rail_deflection(x, load, rail_bending_stiffness, fastener_stiffness,
+                              slab_bending_stiffness, slab_width,
+                              slab_support_stiffness, width_fraction=0.5):
+    r"""Static rail deflection of the two-layer rail–fastener–slab model.
+
+    Exact inverse Fourier transform (convention of eq. 2.10 of [1]_) at
+    :math:`\omega = 0`:
+
+    .. math::
+
+        \frac{w_r(x)}{P} = \frac{1}{2\pi}\int_{-\infty}^{\infty}
+        \frac{e^{jkx}\,dk}{E_r I_r k^4 + k_{eff}(k)}
+
+    with :math:`k_{eff}` from :func:`two_layer_effective_modulus`, evaluated
+    as Hetényi's closed form for the rail on :math:`K_r` plus a correction
+    integral (integrand decaying as :math:`k^{-12}`, truncated at
+    :math:`64\beta`) computed with QUADPACK (QAWO for :math:`x \ne 0`). Limits: with
+    :math:`K_s\to\infty` or :math:`D\to\infty` it is Hetényi's rail on
+    :math:`K_r`; with :math:`K_r\to\infty` it is Hetényi's beam of stiffness
+    :math:`E_rI_r + \chi D L` on :math:`\chi K_s L` [2]_.
+
+    Parameters
+    ----------
+    x : array_like
+        Distance from the load [m].
+    load : float
+        Wheel load :math:`P`, positive downward [N].
+    rail_bending_stiffness : float
+        :math:`E_r I_r` [N m^2].
+    fastener_stiffness : float
+        :math:`K_r` per unit length of rail [N/m^2].
+    slab_bending_stiffness : float
+        :math:`D` per unit width [N m].
+    slab_width : float
+        :math:`L` [m].
+    slab_support_stiffness : float
+        :math:`K_s` per unit area, including entrained air [N/m^3].
+    width_fraction : float, default 0.5
+        Share of the slab working with the modelled rail (module notes).
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Rail deflection [m].
+
+    Examples
+    --------
+    Rigid slab supports reduce it to Hetényi, :math:`w_0 = P\beta/(2K_r)`:
+
+    >>> w = two_layer_rail_deflection(0.0, 2.0, 0.25, 1.0, 1.0, 1.0, np.inf)
+    >>> round(w, 9)
+    1.0
+    """
+    return _two_layer(x, load, rail_bending_stiffness, fastener_stiffness,
+                      slab_bending_stiffness, slab_width, slab_support_stiffness,
+                      width_fraction, moment=False)
+
+
+def two_layer_rail_moment(x, load, rail_bending_stiffness, fastener_stiffness,
+                          slab_bending_stiffness, slab_width,
+                          slab_support_stiffness, width_fraction=0.5):
+    r"""Static rail bending moment of the two-layer model (exact inverse FT).
+
+    :math:`M = -E_rI_r\,w_r''`, hence
+
+    .. math::
+
+        \frac{M(x)}{P} = \frac{1}{2\pi}\int_{-\infty}^{\infty}
+        \frac{E_r I_r k^2 e^{jkx}\,dk}{E_r I_r k^4 + k_{eff}(k)}
+
+    (same model and limits as :func:`two_layer_rail_deflection`; Hetényi's
+    :math:`M_0 = P/(4\beta)` in the limits [2]_).
+
+    Parameters
+    ----------
+    x : array_like
+        Distance from the load [m].
+    load : float
+        Wheel load [N].
+    rail_bending_stiffness : float
+        :math:`E_r I_r` [N m^2].
+    fastener_stiffness : float
+        :math:`K_r` [N/m^2].
+    slab_bending_stiffness : float
+        :math:`D` [N m].
+    slab_width : float
+        :math:`L` [m].
+    slab_support_stiffness : float
+        :math:`K_s` [N/m^3].
+    width_fraction : float, default 0.5
+        Share of the slab working with the modelled rail.
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Moment, positive sagging [N m].
+
+    Examples
+    --------
+    >>> round(two_layer_rail_moment(0.0, 4.0, 0.25, 1.0, 1.0, 1.0, np.inf), 9)
+    1.0
+    """
+    return _two_layer(x, load, rail_bending_stiffness, fastener_stiffness,
+                      slab_bending_stiffness, slab_width, slab_support_stiffness,
+                      width_fraction, moment=True)
+
+
+# ---------------------------------------------------------------------------
+# Support stiffness, entrained air and resonance
+# ---------------------------------------------------------------------------
+
+
+def air_layer_stiffness(gap_depth, pressure=P_ATM, gamma=GAMMA_AIR):
+    r"""Stiffness per unit area of a sealed air layer trapped under a slab.
+
+    Adiabatic compression of an enclosed layer of depth :math:`d` by a uniform
+    slab displacement: :math:`K_{air} = \gamma p_0 / d = \rho_0 c_0^2 / d`
+    (Kinsler & Frey 1962 §8.2; Beranek 1954 §3.3 [3]_). The 1975 report
+    requires the air to be included in the support stiffness (§2.2, §2.9 and
+    the footnote of §4 of [1]_) but gives no formula. Valid for a sealed gap
+    (no leakage round the slab edges) and for :math:`d` and the slab width much
+    smaller than the acoustic wavelength; an upper bound otherwise.
+
+    Parameters
+    ----------
+    gap_depth : array_like
+        Depth of the air layer [m].
+    pressure : float, default 101325
+        Static pressure :math:`p_0` [Pa].
+    gamma : float, default 1.4
+        Ratio of specific heats [-].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Stiffness per unit area [N/m^3].
+
+    Examples
+    --------
+    >>> float(air_layer_stiffness(0.05))
+    2837100.0
+    """
+    return gamma * pressure / np.asarray(gap_depth, dtype=float)
+
+
+def support_stiffness_with_air(support_stiffness, gap_depth, pressure=P_ATM,
+                               gamma=GAMMA_AIR):
+    r"""Slab support stiffness per area including the entrained air (§4 of [1]_).
+
+    Pads and air act in parallel: :math:`K_s = K_{pad} + \gamma p_0/d`
+    (:func:`air_layer_stiffness`). ``gap_depth=inf`` means no sealed air.
+
+    Parameters
+    ----------
+    support_stiffness : array_like
+        Pad stiffness per unit area [N/m^3].
+    gap_depth : array_like
+        Air layer depth [m].
+    pressure : float, default 101325
+        [Pa].
+    gamma : float, default 1.4
+        [-].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        [N/m^3].
+
+    Examples
+    --------
+    >>> float(support_stiffness_with_air(1.0e7, np.inf))
+    10000000.0
+    """
+    return np.asarray(support_stiffness, dtype=float) + air_layer_stiffness(
+        gap_depth, pressure, gamma)
+
+
+def mass_for_resonance(stiffness, resonance_frequency):
+    r"""Mass needed for a target rigid-body resonance, :math:`m = k/(2\pi f_0)^2`.
+
+    Inverse of eq. 2.5b of [1]_, :math:`\omega_{os} = \sqrt{K_s/\rho_s}`;
+    §4 of [1]_ recommends :math:`f_0` between 8 and 25 Hz.
+
+    Parameters
+    ----------
+    stiffness : array_like
+        Support stiffness per unit length of track [N/m^2] (or per area
+        [N/m^3]).
+    resonance_frequency : array_like
+        :math:`f_0` [Hz].
+
+    Returns
+    -------
+    numpy.ndarray or float
+        Mass per unit length [kg/m] (or per area [kg/m^2]).
+
+    Examples
+    --------
+    >>> float(mass_for_resonance((2 * np.pi * 10.0) ** 2 * 1000.0, 10.0))
+    1000.0
+    """
+    return np.asarray(stiffness, dtype=float) / (
+        2.0 * np.pi * np.asarray(resonance_frequency, dtype=float)) ** 2
+
+
+# ---------------------------------------------------------------------------
+# Checks
+# ---------------------------------------------------------------------------
+
+
+def check_max(name, value, limit, unit=""):
+    r"""Generic check ``value <= limit``.
+
+    Parameters
+    ----------
+    name : str
+        Check identifier.
+    value : float
+        Computed value [SI].
+    limit : float
+        Allowed maximum [same unit].
+    unit : str, optional
+        Unit label used in the reason string.
+
+    Returns
+    -------
+    CheckResult
+
+    Examples
+    --------
+    >>> check_max("x", 1.0, 2.0, "m").passed
+    True
+    """
+    value, limit = float(value), float(limit)
+    passed = bool(value <= limit)
+    rel = "<=" if passed else ">"
+    reason = f"{name} = {value:.4g} {unit} {rel} limit {limit:.4g} {unit}".replace("  ", " ")
+    return CheckResult(name, value, limit, passed, reason)
+
+
+def check_deflection(deflection, limit):
+    r"""Rail deflection check (safety and ride comfort, §4 of [1]_).
+
+    Parameters
+    ----------
+    deflection : float
+        Maximum static rail deflection [m].
+    limit : float
+        Allowed deflection [m].
+
+    Returns
+    -------
+    CheckResult
+
+    Examples
+    --------
+    >>> check_deflection(0.004, 0.003).passed
+    False
+    """
+    return check_max("rail_deflection", deflection, limit, "m")
+
+
+def check_bending_stress(stress, allowable):
+    r"""Rail bending stress check, :math:`|\sigma| \le \sigma_{allow}`.
+
+    Parameters
+    ----------
+    stress : float
+        Extreme-fibre stress from :func:`bending_stress` [Pa].
+    allowable : float
+        Allowable stress [Pa].
+
+    Returns
+    -------
+    CheckResult
+
+    Examples
+    --------
+    >>> check_bending_stress(-1.0e8, 1.5e8).passed
+    True
+    """
+    return check_max("rail_bending_stress", abs(float(stress)), allowable, "Pa")
+
+
+def check_resonance_band(frequency, f_min=8.0, f_max=25.0):
+    r"""Resonance in the recommended band, 8 to 25 Hz (§4 of [1]_).
+
+    Below 8 Hz the static-load passage (§3.7) may be amplified; above 25 Hz
+    the 31.5 Hz octave band may be amplified.
+
+    Parameters
+    ----------
+    frequency : float
+        Rigid-body resonance of slab or ties on their supports [Hz].
+    f_min, f_max : float
+        Band edges [Hz].
+
+    Returns
+    -------
+    CheckResult
+        ``limit`` is the nearest band edge.
+
+    Examples
+    --------
+    >>> r = check_resonance_band(30.0)
+    >>> r.passed, r.limit
+    (False, 25.0)
+    """
+    f = float(frequency)
+    if f < f_min:
+        return CheckResult("resonance_band", f, float(f_min), False,
+                           f"resonance {f:.4g} Hz below {f_min:g} Hz: static-load "
+                           "passage frequencies may be amplified (§4)")
+    if f > f_max:
+        return CheckResult("resonance_band", f, float(f_max), False,
+                           f"resonance {f:.4g} Hz above {f_max:g} Hz: the 31.5 Hz "
+                           "octave band may be amplified (§4)")
+    edge = float(f_min if f - f_min < f_max - f else f_max)
+    return CheckResult("resonance_band", f, edge, True,
+                       f"resonance {f:.4g} Hz within {f_min:g}-{f_max:g} Hz (§4)")

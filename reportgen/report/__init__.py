@@ -1,0 +1,1 @@
+"""Presentation: figures, templates, rendering. Computes no physics."""

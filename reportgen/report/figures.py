@@ -1,0 +1,215 @@
+"""Figures: results data -> deterministic SVG + the CSV of the plotted data.
+
+Figures present results; they compute no physics. Every figure is drawn by a
+function taking the results dictionary and returning a :class:`Figure` with
+its SVG text and the CSV of every plotted series.
+
+Determinism: Agg backend, the DejaVu Sans font bundled with (pinned)
+matplotlib, text as paths, ``svg.hashsalt`` set per figure, no date or
+creator metadata, and every SVG id prefixed with the figure id so that several
+figures can be inlined into one HTML document.
+"""
+
+from __future__ import annotations
+
+import io
+import re
+from dataclasses import dataclass, field
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+_RC = {
+    "font.family": "DejaVu Sans",
+    "font.size": 9.0,
+    "svg.fonttype": "path",
+    "axes.grid": True,
+    "grid.alpha": 0.35,
+    "grid.linewidth": 0.5,
+    "axes.linewidth": 0.7,
+    "lines.linewidth": 1.3,
+    "legend.fontsize": 7.5,
+    "legend.frameon": False,
+    "figure.figsize": (6.4, 3.8),
+    "savefig.bbox": None,
+    "path.simplify": False,
+}
+
+DESIGN_COLOR = "#c0392b"
+FAMILY_CMAP = "viridis"
+
+
+@dataclass
+class Series:
+    """One column group of a figure's CSV."""
+
+    name: str
+    values: list[float]
+
+
+@dataclass
+class Figure:
+    """A rendered figure: SVG markup, its data, caption and number."""
+
+    id: str
+    title: str
+    caption: str
+    svg: str = ""
+    columns: list[Series] = field(default_factory=list)
+    number: int = 0
+
+    def csv(self) -> str:
+        """CSV text: one column per series, rows padded with empty cells."""
+        n = max(len(c.values) for c in self.columns)
+        lines = [",".join(_csv_name(c.name) for c in self.columns)]
+        for i in range(n):
+            lines.append(",".join(_fmt(c.values[i]) if i < len(c.values) else "" for c in self.columns))
+        return "\n".join(lines) + "\n"
+
+
+def _csv_name(name: str) -> str:
+    return '"' + name.replace('"', '""') + '"' if ("," in name or '"' in name) else name
+
+
+def _fmt(x) -> str:
+    if x is None:
+        return ""
+    x = float(x)
+    if not np.isfinite(x):
+        return "nan" if np.isnan(x) else ("inf" if x > 0 else "-inf")
+    return repr(x)
+
+
+_ID_RE = re.compile(r'\bid="([^"]+)"')
+_HREF_RE = re.compile(r'(xlink:href|href)="#([^"]+)"')
+_URL_RE = re.compile(r"url\(#([^)]+)\)")
+
+
+def _prefix_ids(svg: str, prefix: str) -> str:
+    svg = _ID_RE.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
+    svg = _HREF_RE.sub(lambda m: f'{m.group(1)}="#{prefix}-{m.group(2)}"', svg)
+    return _URL_RE.sub(lambda m: f"url(#{prefix}-{m.group(1)})", svg)
+
+
+def _to_svg(fig, fig_id: str) -> str:
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None, "Format": None, "Type": None})
+    plt.close(fig)
+    text = buf.getvalue()
+    text = text[text.index("<svg"):]  # drop the XML declaration and DOCTYPE for inlining
+    text = _prefix_ids(text, fig_id)
+    # responsive in the browser, exact size kept by the viewBox
+    text = re.sub(r'<svg([^>]*?) width="([0-9.]+)pt" height="([0-9.]+)pt"',
+                  r'<svg\1 width="\2pt" height="\3pt" class="figure-svg"', text, count=1)
+    return text
+
+
+def _new(fig_id: str, figsize=None):
+    with plt.rc_context({**_RC, "svg.hashsalt": fig_id}):
+        fig, ax = plt.subplots(figsize=figsize or _RC["figure.figsize"], layout="constrained")
+    return fig, ax
+
+
+def render(fig_id: str, draw) -> str:
+    """Run ``draw(fig, ax)`` inside the project's rc context and return SVG text."""
+    with plt.rc_context({**_RC, "svg.hashsalt": fig_id}):
+        fig, ax = plt.subplots(figsize=_RC["figure.figsize"], layout="constrained")
+        draw(fig, ax)
+        return _to_svg(fig, fig_id)
+
+
+# --------------------------------------------------------------------------- SDOF
+
+
+def sdof_family(results: dict) -> Figure:
+    """Fig. 1.2 analogue: T_F vs f/f_os for a family of viscous damping ratios,
+    with the design's own curve (its own damping model) highlighted."""
+    fam = results["sdof"]["family"]
+    r = fam["frequency_ratio"]
+    d = results["derived"]
+    fig = Figure(
+        id="sdof-family",
+        title="Force transmissibility of the single-degree-of-freedom model",
+        caption=("Force transmissibility 20 log10 T_F against f/f_os for viscous damping "
+                 "(eq. 2.49; the family of Fig. 1.2 of the 1975 report), and the design's own curve "
+                 f"({d['support_damping_model']}, f_os = {d['slab_resonance_hz']:.2f} Hz) in bold."),
+    )
+    cmap = plt.get_cmap(FAMILY_CMAP)
+
+    def draw(f, ax):
+        n = len(fam["curves"])
+        for i, c in enumerate(fam["curves"]):
+            ax.semilogx(r, c["transmissibility_db"], color=cmap(0.1 + 0.8 * i / max(n - 1, 1)),
+                        lw=0.9, label=f"ζ = {c['damping_ratio']:g}")
+        ax.semilogx(r, fam["design_transmissibility_db"], color=DESIGN_COLOR, lw=2.4, label="this design")
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.axvline(np.sqrt(2.0), color="0.4", lw=0.6, ls=":")
+        ax.annotate("f/f_os = √2", (np.sqrt(2.0), ax.get_ylim()[0]), xytext=(3, 4),
+                    textcoords="offset points", fontsize=7, color="0.3")
+        ax.set_xlim(r[0], r[-1])
+        ax.set_ylim(-50, 45)
+        ax.set_xlabel("Frequency ratio f / f_os [-]")
+        ax.set_ylabel("20 log10 T_F [dB]")
+        ax.legend(loc="upper right", ncols=2)
+
+    fig.svg = render(fig.id, draw)
+    fig.columns = [Series("frequency_ratio", r)] + [
+        Series(f"T_F_dB_zeta_{c['damping_ratio']:g}", c["transmissibility_db"]) for c in fam["curves"]
+    ] + [Series("T_F_dB_design", fam["design_transmissibility_db"])]
+    return fig
+
+
+def sdof_spectrum(results: dict) -> Figure:
+    """The design's SDOF transmissibility vs frequency with its high-frequency asymptote."""
+    s = results["spectra"]
+    d = results["derived"]
+    eq = results["sdof"]["asymptote_equation"]
+    fig = Figure(
+        id="sdof-spectrum",
+        title="SDOF force transmissibility of the design",
+        caption=(f"Force transmissibility of the design (rigid slab, f_os = {d['slab_resonance_hz']:.2f} Hz) "
+                 f"and its high-frequency asymptote (eq. {eq}). Insertion loss re rigid mounting is the negative "
+                 "of this curve."),
+    )
+
+    def draw(f, ax):
+        x = s["frequency_hz"]
+        ax.semilogx(x, s["sdof_transmissibility_db"], color=DESIGN_COLOR, lw=2.0, label="T_F (exact SDOF)")
+        ax.semilogx(x, s["sdof_asymptote_db"], color="0.35", lw=1.0, ls="--", label=f"asymptote, eq. {eq}")
+        ax.axvline(d["slab_resonance_hz"], color="0.4", lw=0.6, ls=":")
+        ax.axvspan(8.0, 25.0, color="#2e86c1", alpha=0.08, lw=0, label="8-25 Hz (§4)")
+        lo = min(s["sdof_transmissibility_db"])
+        ax.set_ylim(max(lo - 5, -80), max(s["sdof_transmissibility_db"]) + 5)
+        ax.set_xlim(x[0], x[-1])
+        ax.set_xlabel("Frequency [Hz]")
+        ax.set_ylabel("20 log10 T_F [dB]")
+        ax.legend(loc="lower left")
+
+    fig.svg = render(fig.id, draw)
+    fig.columns = [Series("frequency_hz", s["frequency_hz"]), Series("sdof_transmissibility_db", s["sdof_transmissibility_db"]),
+                   Series(f"asymptote_eq_{eq}_db", s["sdof_asymptote_db"])]
+    return fig
+
+
+#: Figure builders in report order, each with the model it needs.
+BUILDERS = [
+    ("sdof", sdof_family),
+    ("sdof", sdof_spectrum),
+]
+
+
+def build_all(results: dict) -> list[Figure]:
+    """Every figure the results support, numbered in report order."""
+    figs = []
+    for model, builder in BUILDERS:
+        if model in results["models"]:
+            fig = builder(results)
+            if fig is not None:
+                figs.append(fig)
+    for i, fig in enumerate(figs, start=1):
+        fig.number = i
+    return figs

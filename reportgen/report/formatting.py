@@ -1,0 +1,44 @@
+"""Number formatting for templates (presentation only)."""
+
+from __future__ import annotations
+
+import math
+
+
+def num(x, sig: int = 4) -> str:
+    """Significant-figure formatting without exponent for ordinary magnitudes.
+
+    >>> num(62.8318), num(0.000123456), num(1.0e9)
+    ('62.83', '0.0001235', '1e+09')
+    """
+    if x is None:
+        return "–"
+    x = float(x)
+    if not math.isfinite(x):
+        return "∞" if x > 0 else ("−∞" if x < 0 else "–")
+    return f"{x:.{sig}g}".replace("-", "−")
+
+
+def sci(x, sig: int = 4) -> str:
+    """Always-scientific formatting, e.g. '4.215e+06'."""
+    return f"{float(x):.{sig - 1}e}"
+
+
+def db(x) -> str:
+    """Level in dB with one decimal and a real minus sign.
+
+    >>> db(-9.5037)
+    '−9.5'
+    """
+    if x is None or not math.isfinite(float(x)):
+        return "–"
+    return f"{float(x):.1f}".replace("-", "−")
+
+
+def hz(x) -> str:
+    """Frequency with 3-4 significant figures, e.g. '9.995'."""
+    return num(x, 4)
+
+
+def passfail(ok) -> str:
+    return "PASS" if ok else "FAIL"

@@ -1,0 +1,486 @@
+"""Scenario files: YAML with units -> validated pydantic models -> SI parameters.
+
+The schema is documented in ``docs/scenarios.md`` and printed by
+``reportgen schema``. Every physical quantity is a string with its unit,
+parsed by :mod:`reportgen.units`; the validated model keeps both the text as
+given and the SI value (:class:`Q`).
+
+Any problem with a scenario raises :class:`ScenarioError`, whose ``str`` is the
+one line ``FILE:LINE:COL: field.path: what was expected (unit), got X``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal, Optional
+
+import yaml
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    WithJsonSchema,
+    BeforeValidator,
+    model_validator,
+)
+
+from reportgen import units
+from reportgen.units import Kind, UnitError
+
+SCHEMA_VERSION = 1
+
+__all__ = ["ScenarioError", "Scenario", "load", "load_text", "json_schema", "Q", "SCHEMA_VERSION"]
+
+
+class ScenarioError(Exception):
+    """A scenario that cannot be used; ``str(err)`` is the one-line diagnostic."""
+
+    def __init__(self, file: str, line: int, col: int, path: str, message: str):
+        self.file, self.line, self.col, self.path, self.message = file, line, col, path, message
+        where = f"{path}: " if path else ""
+        super().__init__(f"{file}:{line}:{col}: {where}{message}")
+
+
+class Q(BaseModel):
+    """A physical quantity as given in the scenario and in SI."""
+
+    model_config = ConfigDict(frozen=True)
+    given: str
+    si: float
+    si_unit: str
+
+
+def _quantity(kind: Kind, *, positive: bool = True):
+    def parse(v: Any) -> Q:
+        if isinstance(v, Q):
+            return v
+        si = units.parse(v, kind)
+        if positive and not si > 0:
+            raise ValueError(f"expected a positive {kind.name} ({kind.si_unit}), got {v!r}")
+        return Q(given=str(v).strip(), si=si, si_unit=kind.si_unit)
+
+    schema = {
+        "type": "string",
+        "description": f"{kind.name} with its unit; SI unit {kind.si_unit}",
+        "examples": list(kind.examples),
+    }
+    return Annotated[Q, BeforeValidator(parse), WithJsonSchema(schema)]
+
+
+def _finite(v: Any) -> Any:
+    if isinstance(v, bool):
+        raise ValueError(f"expected a number, got {v!r}")
+    if isinstance(v, (int, float)) and not math.isfinite(v):
+        raise ValueError(f"expected a finite number, got {v!r}")
+    if isinstance(v, str):
+        try:
+            f = float(v)
+        except ValueError:
+            raise ValueError(f"expected a number, got {v!r}") from None
+        if not math.isfinite(f):
+            raise ValueError(f"expected a finite number, got {v!r}")
+        return f
+    return v
+
+
+Number = Annotated[float, BeforeValidator(_finite)]
+LossFactor = Annotated[float, BeforeValidator(_finite), Field(gt=0, le=2, description="solid-damping loss factor [-], 0 < eta <= 2")]
+DampingRatio = Annotated[float, BeforeValidator(_finite), Field(gt=0, lt=1, description="fraction of critical damping [-], 0 < zeta < 1")]
+
+Length = _quantity(units.LENGTH)
+MassPerLength = _quantity(units.MASS_PER_LENGTH)
+MassPerArea = _quantity(units.MASS_PER_AREA)
+Density = _quantity(units.DENSITY)
+Modulus = _quantity(units.MODULUS)
+StiffnessPerLength = _quantity(units.STIFFNESS_PER_LENGTH)
+StiffnessPerArea = _quantity(units.STIFFNESS_PER_AREA)
+BendingStiffness = _quantity(units.BENDING_STIFFNESS)
+PlateBendingStiffness = _quantity(units.PLATE_BENDING_STIFFNESS)
+SecondMoment = _quantity(units.SECOND_MOMENT)
+Frequency = _quantity(units.FREQUENCY)
+PerLength4 = _quantity(units.PER_LENGTH4)
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _exactly_one(obj: BaseModel, names: tuple[str, ...], what: str) -> None:
+    given = [n for n in names if getattr(obj, n) is not None]
+    if len(given) != 1:
+        opts = ", ".join(names)
+        got = ", ".join(given) if given else "none"
+        raise ValueError(f"expected exactly one of {opts} ({what}), got {got}")
+
+
+class DampingPoint(_Strict):
+    """One row of a frequency-dependent damping table (§4, eq. 4.2)."""
+
+    frequency: Frequency
+    loss_factor: Optional[LossFactor] = None
+    damping_ratio: Optional[DampingRatio] = None
+
+    @model_validator(mode="after")
+    def _one(self):
+        _exactly_one(self, ("loss_factor", "damping_ratio"), "damping at this frequency")
+        return self
+
+
+class Damping(_Strict):
+    """Support damping: solid (eq. 2.47), viscous (eq. 2.49) or a table (§4).
+
+    A table is interpolated linearly in log-frequency and held constant
+    outside its range.
+    """
+
+    loss_factor: Optional[LossFactor] = None
+    damping_ratio: Optional[DampingRatio] = None
+    table: Optional[list[DampingPoint]] = Field(default=None, min_length=2)
+
+    @model_validator(mode="after")
+    def _one(self):
+        _exactly_one(self, ("loss_factor", "damping_ratio", "table"), "support damping")
+        if self.table is not None:
+            fs = [p.frequency.si for p in self.table]
+            if any(b <= a for a, b in zip(fs, fs[1:])):
+                raise ValueError("expected table frequencies in strictly increasing order")
+            kinds = {p.loss_factor is None for p in self.table}
+            if len(kinds) != 1:
+                raise ValueError("expected every table row to give the same quantity (loss_factor or damping_ratio)")
+        return self
+
+    @property
+    def model(self) -> str:
+        if self.loss_factor is not None:
+            return "solid"
+        if self.damping_ratio is not None:
+            return "viscous"
+        return "table"
+
+
+class Slab(_Strict):
+    """The floating slab (Fig. 2.1). Mass per area or per length (then width is needed)."""
+
+    mass_per_area: Optional[MassPerArea] = None
+    mass_per_length: Optional[MassPerLength] = None
+    width: Optional[Length] = None
+    thickness: Optional[Length] = None
+    youngs_modulus: Optional[Modulus] = None
+    bending_stiffness: Optional[PlateBendingStiffness] = None
+    poisson_ratio: Optional[Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)]] = None
+
+    @model_validator(mode="after")
+    def _mass(self):
+        _exactly_one(self, ("mass_per_area", "mass_per_length"), "slab mass")
+        if self.mass_per_length is not None and self.width is None:
+            raise ValueError("expected width when the slab mass is given per unit length")
+        if self.bending_stiffness is not None and self.youngs_modulus is not None:
+            raise ValueError("expected either bending_stiffness or youngs_modulus (with thickness), not both")
+        if self.youngs_modulus is not None and self.thickness is None:
+            raise ValueError("expected thickness with youngs_modulus (D = E h^3/12)")
+        return self
+
+    @property
+    def mass_per_area_si(self) -> float:
+        if self.mass_per_area is not None:
+            return self.mass_per_area.si
+        return self.mass_per_length.si / self.width.si
+
+    @property
+    def bending_stiffness_si(self) -> Optional[float]:
+        """D = E h^3 / 12 [N m] (Poisson factor neglected, as in the 1975 report)."""
+        if self.bending_stiffness is not None:
+            return self.bending_stiffness.si
+        if self.youngs_modulus is not None:
+            return self.youngs_modulus.si * self.thickness.si**3 / 12.0
+        return None
+
+
+class Support(_Strict):
+    """Slab supports: stiffness per area or per length, or the rigid-slab resonance."""
+
+    stiffness_per_area: Optional[StiffnessPerArea] = None
+    stiffness_per_length: Optional[StiffnessPerLength] = None
+    resonance_frequency: Optional[Frequency] = None
+    static_deflection: Optional[Length] = None
+    damping: Damping
+
+    @model_validator(mode="after")
+    def _one(self):
+        _exactly_one(
+            self,
+            ("stiffness_per_area", "stiffness_per_length", "resonance_frequency", "static_deflection"),
+            "support stiffness",
+        )
+        return self
+
+
+class Fastener(_Strict):
+    """Resilient rail fasteners, smeared per unit length of rail (Fig. 2.1)."""
+
+    stiffness_per_length: Optional[StiffnessPerLength] = None
+    kappa1: Optional[PerLength4] = None
+    loss_factor: LossFactor
+
+    @model_validator(mode="after")
+    def _one(self):
+        _exactly_one(self, ("stiffness_per_length", "kappa1"), "fastener stiffness")
+        return self
+
+
+class Rail(_Strict):
+    """One rail (Fig. 2.1). Needed by the full floating-slab and floating-tie models."""
+
+    mass_per_length: MassPerLength
+    bending_stiffness: Optional[BendingStiffness] = None
+    youngs_modulus: Optional[Modulus] = None
+    second_moment_of_area: Optional[SecondMoment] = None
+    position: Length = Field(description="y0, distance of the rail from the slab edge")
+    fastener: Fastener
+
+    @model_validator(mode="after")
+    def _ei(self):
+        if self.bending_stiffness is None and (self.youngs_modulus is None or self.second_moment_of_area is None):
+            raise ValueError("expected bending_stiffness, or youngs_modulus and second_moment_of_area")
+        if self.bending_stiffness is not None and (self.youngs_modulus or self.second_moment_of_area):
+            raise ValueError("expected either bending_stiffness or youngs_modulus with second_moment_of_area, not both")
+        return self
+
+    @property
+    def bending_stiffness_si(self) -> float:
+        if self.bending_stiffness is not None:
+            return self.bending_stiffness.si
+        return self.youngs_modulus.si * self.second_moment_of_area.si
+
+
+class Track(_Strict):
+    """The track system. ``slab`` + ``support`` for the SDOF model; add ``rail``
+    (and slab stiffness, width, Poisson ratio) for the full floating-slab model."""
+
+    system: Literal["floating_slab"] = "floating_slab"
+    slab: Slab
+    support: Support
+    rail: Optional[Rail] = None
+
+    @model_validator(mode="after")
+    def _full(self):
+        if self.support.stiffness_per_length is not None and self.slab.width is None:
+            raise ValueError("expected slab.width when the support stiffness is given per unit length")
+        if self.rail is not None:
+            missing = [n for n, v in (("slab.width", self.slab.width),
+                                      ("slab.bending_stiffness or slab.youngs_modulus", self.slab.bending_stiffness_si),
+                                      ("slab.poisson_ratio", self.slab.poisson_ratio)) if v is None]
+            if missing:
+                raise ValueError(f"expected {', '.join(missing)} for the full floating-slab model (a rail is given)")
+            if not self.rail.position.si < self.slab.width.si:
+                raise ValueError(f"expected rail.position inside the slab width ({self.slab.width.given}), got {self.rail.position.given!r}")
+        return self
+
+
+class FrequencyGrid(_Strict):
+    """Frequencies at which spectra are computed."""
+
+    min: Frequency = Field(default_factory=lambda: _quantity_default("1 Hz"))
+    max: Frequency = Field(default_factory=lambda: _quantity_default("500 Hz"))
+    points: int = Field(default=400, ge=10, le=20000)
+    spacing: Literal["log", "linear"] = "log"
+
+    @model_validator(mode="after")
+    def _order(self):
+        if not self.max.si > self.min.si:
+            raise ValueError(f"expected max > min, got min {self.min.given!r}, max {self.max.given!r}")
+        return self
+
+
+def _quantity_default(text: str) -> Q:
+    return Q(given=text, si=units.parse(text, units.FREQUENCY), si_unit="Hz")
+
+
+class ReportOptions(_Strict):
+    """Presentation options; none of them changes a computed number."""
+
+    paper: Literal["A4", "Letter"] = "A4"
+    author: str = ""
+    project: str = ""
+    date: str = Field(default="", description="date shown on the title block; default: SOURCE_DATE_EPOCH if set, else none")
+    damping_family: list[DampingRatio] = Field(
+        default_factory=lambda: [0.01, 0.05, 0.1, 0.2, 0.3, 0.5],
+        description="fractions of critical damping for the Fig. 1.2-style family of SDOF curves",
+        min_length=1, max_length=12,
+    )
+
+
+class Scenario(_Strict):
+    """A design scenario (``kind: design``)."""
+
+    schema_version: Literal[1] = Field(description="scenario schema version; this program reads 1")
+    kind: Literal["design"] = "design"
+    name: str = Field(pattern=r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,79}$", description="short identifier (file-name safe)")
+    title: str = Field(min_length=1, max_length=200)
+    description: str = ""
+    track: Track
+    frequency: FrequencyGrid = Field(default_factory=FrequencyGrid)
+    report: ReportOptions = Field(default_factory=ReportOptions)
+
+
+def json_schema() -> dict:
+    """The JSON Schema of a scenario file (for editors)."""
+    schema = Scenario.model_json_schema()
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "reportgen scenario"
+    return schema
+
+
+# --------------------------------------------------------------------------- loading
+
+
+class _Located:
+    """Positions (1-based line, column) of every value and key in a YAML document."""
+
+    def __init__(self):
+        self.value: dict[tuple, tuple[int, int]] = {}
+        self.key: dict[tuple, tuple[int, int]] = {}
+
+    def lookup(self, loc: tuple, prefer_key: bool = False) -> tuple[int, int]:
+        loc = tuple(loc)
+        while True:
+            if prefer_key and loc in self.key:
+                return self.key[loc]
+            if loc in self.value:
+                return self.value[loc]
+            if not loc:
+                return (1, 1)
+            loc = loc[:-1]
+
+
+def _mark(node) -> tuple[int, int]:
+    return (node.start_mark.line + 1, node.start_mark.column + 1)
+
+
+def _walk(node, path: tuple, located: _Located, file: str):
+    """Build plain Python data from a composed YAML node, recording positions."""
+    located.value[path] = _mark(node)
+    if isinstance(node, yaml.MappingNode):
+        out = {}
+        for key_node, value_node in node.value:
+            if not isinstance(key_node, yaml.ScalarNode) or key_node.tag != "tag:yaml.org,2002:str":
+                line, col = _mark(key_node)
+                raise ScenarioError(file, line, col, ".".join(map(str, path)), f"expected a text key, got {key_node.value!r}")
+            key = key_node.value
+            if key in out:
+                line, col = _mark(key_node)
+                raise ScenarioError(file, line, col, ".".join(map(str, path + (key,))), "duplicate key")
+            located.key[path + (key,)] = _mark(key_node)
+            out[key] = _walk(value_node, path + (key,), located, file)
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        return [_walk(v, path + (i,), located, file) for i, v in enumerate(node.value)]
+    constructor = yaml.SafeLoader("")
+    return constructor.construct_object(node, deep=True)
+
+
+_RANGE_HINTS = {
+    "loss_factor": "a loss factor (dimensionless, 0 < eta <= 2)",
+    "damping_ratio": "a fraction of critical damping (dimensionless, 0 < zeta < 1)",
+    "poisson_ratio": "a Poisson ratio (dimensionless, 0 <= mu < 0.5)",
+    "points": "a number of frequencies (integer, 10 to 20000)",
+    "damping_family": "a list of 1 to 12 fractions of critical damping",
+    "table": "a list of at least 2 rows",
+    "title": "a title of 1 to 200 characters",
+}
+
+
+def _friendly(err: dict) -> str:
+    typ = err["type"]
+    msg = err["msg"]
+    inp = err.get("input")
+    field = next((p for p in reversed(err["loc"]) if isinstance(p, str)), "")
+    if typ in ("greater_than", "greater_than_equal", "less_than", "less_than_equal",
+               "too_short", "too_long", "int_parsing", "float_parsing", "int_type",
+               "float_type", "int_from_float", "string_too_short", "string_too_long") and field in _RANGE_HINTS:
+        return f"expected {_RANGE_HINTS[field]}, got {inp!r}"
+    if typ == "extra_forbidden":
+        return "unknown field (check the spelling; see `reportgen schema`)"
+    if typ == "missing":
+        return "required field missing"
+    if typ in ("value_error", "assertion_error"):
+        return msg.split(", ", 1)[1] if msg.startswith("Value error, ") else msg
+    if typ == "model_type" or typ == "dict_type":
+        return f"expected a mapping of fields, got {inp!r}"
+    if typ == "list_type":
+        return f"expected a list, got {inp!r}"
+    if typ == "string_pattern_mismatch":
+        return f"expected letters, digits, '_', '.' or '-' (at most 80, starting with a letter or digit), got {inp!r}"
+    if typ.startswith("literal_error"):
+        return f"expected {msg.removeprefix('Input should be ')}, got {inp!r}"
+    m = msg[0].lower() + msg[1:] if msg else typ
+    m = m.replace("input should be", "expected")
+    return f"{m}, got {inp!r}"
+
+
+def load_text(text: str, file: str = "<string>") -> Scenario:
+    """Validate scenario ``text``; raise :class:`ScenarioError` on any problem."""
+    if not text.strip():
+        raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping (see `reportgen schema`)")
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        problem = exc.problem or "invalid YAML"
+        raise ScenarioError(file, line, col, "", f"YAML syntax error: {problem}") from None
+    except yaml.YAMLError as exc:
+        raise ScenarioError(file, 1, 1, "", f"YAML error: {str(exc).splitlines()[0]}") from None
+    if node is None:
+        raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping")
+    if not isinstance(node, yaml.MappingNode):
+        line, col = _mark(node)
+        raise ScenarioError(file, line, col, "", "expected a YAML mapping of fields at the top level")
+    located = _Located()
+    try:
+        data = _walk(node, (), located, file)
+    except ScenarioError:
+        raise
+    except yaml.YAMLError as exc:
+        raise ScenarioError(file, 1, 1, "", f"YAML error: {str(exc).splitlines()[0]}") from None
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        errors = exc.errors(include_url=False)
+        placed = []
+        for e in errors:
+            loc = tuple(e["loc"])
+            prefer_key = e["type"] == "extra_forbidden"
+            line, col = located.lookup(loc, prefer_key=prefer_key)
+            placed.append((e["type"] == "missing", line, col, loc, e))
+        # concrete value errors first (in document order), then missing fields
+        placed.sort(key=lambda t: (t[0], t[1], t[2]))
+        _, line, col, loc, e = placed[0]
+        path = ".".join(str(p) for p in loc)
+        raise ScenarioError(file, line, col, path, _friendly(e)) from None
+
+
+def load(path: str | Path) -> tuple[Scenario, str]:
+    """Load and validate a scenario file. Returns the model and its raw text."""
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise ScenarioError(str(path), 0, 0, "", "file not found") from None
+    except IsADirectoryError:
+        raise ScenarioError(str(path), 0, 0, "", "is a directory, expected a scenario file") from None
+    except OSError as exc:
+        raise ScenarioError(str(path), 0, 0, "", f"cannot read: {exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(str(path), 1, 1, "", f"expected UTF-8 text, got an undecodable byte at offset {exc.start}") from None
+    return load_text(text, str(path)), text
+
+
+def sha256_text(text: str) -> str:
+    """SHA-256 of the scenario as read (UTF-8 bytes)."""
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()

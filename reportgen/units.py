@@ -1,0 +1,163 @@
+"""Units at the scenario boundary: strings with units -> SI floats (pint).
+
+This is the only module that knows about pint. Every physical quantity in a
+scenario is a string such as ``"34 lb/ft"`` or ``"2.9e6 N/m^3"``; :func:`parse`
+checks its dimension against a :class:`Kind` and returns the SI value.
+
+Conventions
+-----------
+* ``lb`` is the pound-mass (0.45359237 kg), ``lbf`` the pound-force.
+* Frequencies may be given in cycles (``Hz``, ``kHz``) or as angular
+  frequency (``rad/s``, ``rpm``); the SI value returned is always in Hz.
+  pint treats the radian as dimensionless, so ``"62.8 rad/s"`` would silently
+  become 62.8 Hz; :func:`parse` divides angular frequencies by 2*pi.
+* Sums are allowed, e.g. ``"6 ft + 10 in"``.
+
+Examples
+--------
+>>> parse("34 lb/ft", MASS_PER_LENGTH)
+50.59757408136483
+>>> round(parse("62.8 rad/s", FREQUENCY), 6)
+9.99493
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import pint
+
+__all__ = ["Kind", "UnitError", "parse", "format_si", "KINDS"]
+
+
+class UnitError(ValueError):
+    """A quantity string that cannot be read as the expected kind."""
+
+
+@dataclass(frozen=True)
+class Kind:
+    """A kind of physical quantity expected in a scenario field."""
+
+    name: str  #: e.g. "mass per unit length"
+    si_unit: str  #: SI unit the core uses, e.g. "kg/m"
+    examples: tuple[str, ...]  #: e.g. ("50.6 kg/m", "34 lb/ft")
+    angular: bool = False  #: frequencies: accept rad/s and convert to Hz
+
+    @property
+    def expected(self) -> str:
+        ex = " or ".join(f"'{e}'" for e in self.examples)
+        return f"a {self.name} in {self.si_unit} or equivalent (e.g. {ex})"
+
+
+LENGTH = Kind("length", "m", ("3.048 m", "10 ft"))
+MASS = Kind("mass", "kg", ("680 kg", "1500 lb"))
+MASS_PER_LENGTH = Kind("mass per unit length", "kg/m", ("50.6 kg/m", "34 lb/ft"))
+MASS_PER_AREA = Kind("mass per unit area", "kg/m^2", ("732 kg/m^2", "150 lb/ft^2"))
+DENSITY = Kind("density", "kg/m^3", ("2400 kg/m^3", "150 lb/ft^3"))
+FORCE = Kind("force", "N", ("65 kN", "14600 lbf"))
+STIFFNESS = Kind("stiffness", "N/m", ("2.1e6 N/m", "12000 lbf/in"))
+STIFFNESS_PER_LENGTH = Kind(
+    "stiffness per unit length", "N/m^2", ("2.0e7 N/m^2", "4.18e5 lbf/ft^2")
+)
+STIFFNESS_PER_AREA = Kind("stiffness per unit area", "N/m^3", ("2.9e6 N/m^3", "18400 lbf/ft^3"))
+MODULUS = Kind("modulus (pressure)", "Pa", ("24 GPa", "3.5e6 psi"))
+BENDING_STIFFNESS = Kind("beam bending stiffness EI", "N m^2", ("4.2e6 N*m^2", "1.02e7 lbf*ft^2"))
+PLATE_BENDING_STIFFNESS = Kind(
+    "plate bending stiffness per unit width D", "N m", ("1.87e8 N*m", "4.2e7 lbf*ft")
+)
+SECOND_MOMENT = Kind("second moment of area", "m^4", ("2.04e-5 m^4", "49 in^4"))
+SECTION_MODULUS = Kind("section modulus", "m^3", ("3.0e-4 m^3", "18 in^3"))
+FREQUENCY = Kind("frequency", "Hz", ("16 Hz", "62.8 rad/s"), angular=True)
+SPEED = Kind("speed", "m/s", ("17.9 m/s", "58.8 ft/s", "40 mph"))
+PER_LENGTH4 = Kind("inverse fourth power of length", "m^-4", ("4.76 m^-4", "0.041 ft^-4"))
+
+KINDS = {
+    k.name: k
+    for k in (
+        LENGTH, MASS, MASS_PER_LENGTH, MASS_PER_AREA, DENSITY, FORCE, STIFFNESS,
+        STIFFNESS_PER_LENGTH, STIFFNESS_PER_AREA, MODULUS, BENDING_STIFFNESS,
+        PLATE_BENDING_STIFFNESS, SECOND_MOMENT, SECTION_MODULUS, FREQUENCY, SPEED,
+        PER_LENGTH4,
+    )
+}
+
+_SI_DIMENSION_UNITS = {
+    # Kind.si_unit -> pint expression with the same dimensionality
+    "m": "m", "kg": "kg", "kg/m": "kg/m", "kg/m^2": "kg/m^2", "kg/m^3": "kg/m^3",
+    "N": "N", "N/m": "N/m", "N/m^2": "N/m^2", "N/m^3": "N/m^3", "Pa": "Pa",
+    "N m^2": "N*m^2", "N m": "N*m", "m^4": "m^4", "m^3": "m^3", "Hz": "1/s",
+    "m/s": "m/s", "m^-4": "1/m^4",
+}
+
+
+@lru_cache(maxsize=1)
+def registry() -> pint.UnitRegistry:
+    """The project's unit registry (pint defaults: ``lb`` = pound-mass)."""
+    return pint.UnitRegistry()
+
+
+def _describe_dimension(q: pint.Quantity) -> str:
+    ureg = registry()
+    for kind in KINDS.values():
+        if q.dimensionality == ureg.Quantity(1, _SI_DIMENSION_UNITS[kind.si_unit]).dimensionality:
+            return f"a {kind.name}"
+    if q.dimensionless:
+        return "a bare number, no unit"
+    return f"dimension {q.dimensionality}"
+
+
+def parse(text, kind: Kind) -> float:
+    """Parse ``text`` as a quantity of ``kind`` and return its SI value.
+
+    Parameters
+    ----------
+    text : str
+        Number with unit, e.g. ``"34 lb/ft"``.
+    kind : Kind
+        The expected kind; its ``si_unit`` is the unit of the result.
+
+    Returns
+    -------
+    float
+        The value in ``kind.si_unit`` (Hz for frequencies).
+
+    Raises
+    ------
+    UnitError
+        With a message stating what was expected, including the unit.
+    """
+    if isinstance(text, bool) or not isinstance(text, (str, int, float)):
+        raise UnitError(f"expected {kind.expected}, got {text!r}")
+    if not isinstance(text, str):
+        raise UnitError(f"expected {kind.expected}, got the bare number {text!r} (write the unit)")
+    ureg = registry()
+    try:
+        q = ureg.Quantity(text.strip())
+    except Exception as exc:  # pint raises many types (UndefinedUnitError, tokenizer errors, ...)
+        detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise UnitError(f"expected {kind.expected}, got {text!r} (cannot read it: {detail})") from None
+    if not isinstance(q, ureg.Quantity):  # pint returns a plain number for "5"
+        raise UnitError(f"expected {kind.expected}, got {text!r} (no unit)")
+    target = ureg.Quantity(1, _SI_DIMENSION_UNITS[kind.si_unit])
+    if q.dimensionality != target.dimensionality:
+        raise UnitError(f"expected {kind.expected}, got {text!r} ({_describe_dimension(q)})")
+    base = q.to_base_units()
+    value = float(base.magnitude)
+    if kind.angular:
+        exponent = dict(base.unit_items()).get("radian", 0)
+        if exponent == 1:
+            value /= 2.0 * math.pi
+        elif exponent != 0:
+            raise UnitError(f"expected {kind.expected}, got {text!r}")
+    else:
+        value = float(q.to(_SI_DIMENSION_UNITS[kind.si_unit]).magnitude)
+    if not math.isfinite(value):
+        raise UnitError(f"expected a finite {kind.name} ({kind.si_unit}), got {text!r}")
+    return value
+
+
+def format_si(value: float, kind: Kind) -> str:
+    """Format an SI value with 4 significant digits and its SI unit, e.g. ``'50.6 kg/m'``."""
+    return f"{value:.4g} {kind.si_unit}"

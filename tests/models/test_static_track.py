@@ -1,0 +1,257 @@
+"""Tests of reportgen.models.static_track against independent values.
+
+Sources: M. Hetenyi, Beams on Elastic Foundation (1946), Ch. II: infinite beam
+under a point load, w0 = P beta/(2k), M0 = P/(4 beta), w = 0 at beta x = 3pi/4,
+M = 0 at beta x = pi/4, hogging minimum -M0 exp(-pi/2) at beta x = pi/2.
+Appendix A of Manning et al. (1975) via tests/conftest.py.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from scipy import integrate
+
+from reportgen.models import static_track as st
+
+FT = 0.3048
+LBF = 0.45359237 * 9.80665
+
+
+@pytest.fixture
+def rail_a(case1):
+    rail, _ = case1
+    return rail.bending_stiffness, rail.fastener_stiffness
+
+
+def test_beta_appendix_a(rail_a):
+    ei, k = rail_a
+    # beta = (kappa1/4)^(1/4), kappa1 = 0.041 ft^-4 (Appendix A)
+    beta_ft = (0.041 / 4.0) ** 0.25  # 1/ft, by hand: 0.318 1/ft
+    assert st.winkler_beta(ei, k) == pytest.approx(beta_ft / FT, rel=1e-12)
+    assert beta_ft == pytest.approx(0.31818, rel=1e-4)
+
+
+def test_hetenyi_peak_values(rail_a):
+    ei, k = rail_a
+    p = 60.0e3
+    beta = (k / (4 * ei)) ** 0.25
+    assert st.winkler_deflection(0.0, p, ei, k) == pytest.approx(p * beta / (2 * k), rel=1e-14)
+    assert st.winkler_moment(0.0, p, ei, k) == pytest.approx(p / (4 * beta), rel=1e-14)
+
+
+def test_hetenyi_zeros_and_hogging(rail_a):
+    ei, k = rail_a
+    p = 1.0e4
+    beta = (k / (4 * ei)) ** 0.25
+    assert abs(st.winkler_deflection(0.75 * math.pi / beta, p, ei, k)) < 1e-18
+    assert abs(st.winkler_moment(0.25 * math.pi / beta, p, ei, k)) < 1e-10
+    m0 = p / (4 * beta)
+    assert st.winkler_moment(-0.5 * math.pi / beta, p, ei, k) == pytest.approx(
+        -m0 * math.exp(-math.pi / 2), rel=1e-13)
+
+
+def test_hetenyi_equilibrium(rail_a):
+    # int k w dx = P (vertical equilibrium): Hetenyi eq. 11 integrates to P/k.
+    ei, k = rail_a
+    p = 5.0e4
+    val = integrate.quad(lambda x: st.winkler_deflection(x, p, ei, k), -np.inf, np.inf)[0]
+    assert k * val == pytest.approx(p, rel=1e-9)
+
+
+def test_two_axle_superposition_by_hand():
+    # beta = 1 (EI = 1/4, k = 1); axles 2 m apart, axle load 4 N -> wheel 2 N;
+    # w0 per wheel = P beta / (2k) = 1.
+    pos = [0.0, 2.0]
+    w = st.train_deflection([0.0, 1.0], pos, 4.0, 0.25, 1.0)
+    under = 1.0 + math.exp(-2.0) * (math.cos(2.0) + math.sin(2.0))
+    middle = 2.0 * math.exp(-1.0) * (math.cos(1.0) + math.sin(1.0))
+    assert w[0] == pytest.approx(under, rel=1e-14)
+    assert w[1] == pytest.approx(middle, rel=1e-14)
+    m = st.train_moment(0.0, pos, 4.0, 0.25, 1.0)
+    # M0 per wheel = P/(4 beta) = 0.5
+    assert m == pytest.approx(0.5 * (1.0 + math.exp(-2.0) * (math.cos(2.0) - math.sin(2.0))),
+                              rel=1e-14)
+
+
+def test_axle_positions_fig_3_14():
+    # Fig. 3.14 (R-cars): 60 ft cars, axles 6 ft 10 in, neighbouring trucks 15 ft
+    # -> truck centres of one car 60 - 15 = 45 ft.
+    a, lc, dnt = (6 + 10 / 12) * FT, 60 * FT, 15 * FT
+    pos = st.axle_positions(a, lc - dnt, lc, 3)
+    assert pos.size == 12
+    d = np.diff(pos)
+    assert d[0] == pytest.approx(a)
+    truck_centres = 0.5 * (pos[0::2] + pos[1::2])
+    # centre-to-centre of neighbouring trucks of adjoining cars
+    assert truck_centres[2] - truck_centres[1] == pytest.approx(dnt)
+    assert truck_centres[1] - truck_centres[0] == pytest.approx(lc - dnt)
+    assert pos[4] - pos[0] == pytest.approx(lc)
+
+
+def test_train_extremes_isolated_axles(rail_a):
+    # axles 50 m apart (>> 1/beta = 0.96 m): each acts alone
+    ei, k = rail_a
+    q = 120e3
+    r = st.train_extremes([0.0, 50.0], q, ei, k)
+    beta = (k / (4 * ei)) ** 0.25
+    assert r["max_deflection"] == pytest.approx(q / 2 * beta / (2 * k), rel=1e-9)
+    assert r["max_moment"] == pytest.approx(q / 2 / (4 * beta), rel=1e-9)
+    assert r["min_moment"] == pytest.approx(-q / 2 / (4 * beta) * math.exp(-math.pi / 2),
+                                            rel=1e-4)
+
+
+def test_train_extremes_bogie_exceeds_single(rail_a):
+    ei, k = rail_a
+    a = (6 + 10 / 12) * FT
+    pos = st.axle_positions(a, 45 * FT, 60 * FT, 2)
+    r = st.train_extremes(pos, 120e3, ei, k)
+    single = st.winkler_deflection(0.0, 60e3, ei, k)
+    expected = single + st.winkler_deflection(a, 60e3, ei, k)
+    # the maximum lies under an axle or between the two axles of a truck
+    assert r["max_deflection"] >= expected * (1 - 1e-12)
+    assert r["max_deflection"] < 1.2 * expected
+
+
+def test_bending_stress():
+    # RE 100 rail head section modulus ~ 14.6 in^3 (AREA); moment 1e5 lbf in
+    z = 14.6 * 0.0254**3
+    m = 1.0e5 * LBF * 0.0254
+    assert st.bending_stress(m, z) == pytest.approx(1.0e5 / 14.6 * LBF / 0.0254**2, rel=1e-12)
+
+
+def test_floating_tie_series():
+    # 1/k = 1/Kr + 2 a / k_pad; Kr = 3e7 N/m^2, k_pad = 6e7 N/m, a = 0.6 m
+    k = st.floating_tie_foundation_modulus(3.0e7, 6.0e7, 0.6)
+    assert k == pytest.approx(1.0 / (1.0 / 3.0e7 + 1.2 / 6.0e7), rel=1e-14)
+
+
+# --- two-layer model --------------------------------------------------------
+
+def _args(case, **kw):
+    rail, slab = case
+    d = dict(rail_bending_stiffness=rail.bending_stiffness,
+             fastener_stiffness=rail.fastener_stiffness,
+             slab_bending_stiffness=slab.bending_stiffness,
+             slab_width=slab.width, slab_support_stiffness=slab.support_stiffness)
+    d.update(kw)
+    return d
+
+
+X = np.array([0.0, 0.3, 1.0, 2.5, 6.0])
+
+
+def test_two_layer_rigid_supports_is_hetenyi_on_fasteners(case1):
+    # K_s -> infinity (finite, 1e8 x nominal): rail on K_r on rigid ground
+    rail, slab = case1
+    a = _args(case1, slab_support_stiffness=slab.support_stiffness * 1e8)
+    w = st.two_layer_rail_deflection(X, 5e4, **a)
+    ref = st.winkler_deflection(X, 5e4, rail.bending_stiffness, rail.fastener_stiffness)
+    np.testing.assert_allclose(w, ref, rtol=1e-6, atol=1e-12)
+
+
+def test_two_layer_limp_slab_is_hetenyi_on_series_springs(case1):
+    # D = 0: k_eff = (1/K_r + 1/(L/2 K_s))^-1 independent of k -> Hetenyi
+    rail, slab = case1
+    a = _args(case1, slab_bending_stiffness=0.0)
+    k = 1.0 / (1.0 / rail.fastener_stiffness + 1.0 / (0.5 * slab.width * slab.support_stiffness))
+    w = st.two_layer_rail_deflection(X, 5e4, **a)
+    m = st.two_layer_rail_moment(X, 5e4, **a)
+    np.testing.assert_allclose(w, st.winkler_deflection(X, 5e4, rail.bending_stiffness, k),
+                               rtol=1e-8, atol=1e-14)
+    np.testing.assert_allclose(m, st.winkler_moment(X, 5e4, rail.bending_stiffness, k),
+                               rtol=1e-7, atol=1e-6)
+
+
+def test_two_layer_stiff_fasteners_is_composite_beam(case1):
+    # K_r -> infinity (1e8 x nominal): beam EI_r + D L/2 on K_s L/2
+    rail, slab = case1
+    a = _args(case1, fastener_stiffness=rail.fastener_stiffness * 1e8)
+    w = st.two_layer_rail_deflection(X, 5e4, **a)
+    ref = st.winkler_deflection(X, 5e4, rail.bending_stiffness + 0.5 * slab.bending_stiffness * slab.width,
+                                0.5 * slab.width * slab.support_stiffness)
+    np.testing.assert_allclose(w, ref, rtol=1e-6, atol=1e-12)
+
+
+def test_two_layer_inf_limits_exact(case1):
+    rail, slab = case1
+    w = st.two_layer_rail_deflection(X, 5e4, **_args(case1, slab_bending_stiffness=np.inf))
+    np.testing.assert_allclose(
+        w, st.winkler_deflection(X, 5e4, rail.bending_stiffness, rail.fastener_stiffness),
+        rtol=1e-13)
+
+
+def test_two_layer_against_brute_force_quadrature(case1):
+    # independent: plain trapezoid of the inverse FT on a dense grid
+    a = _args(case1)
+    p = 5e4
+    k = np.linspace(0.0, 60.0, 600001)
+    keff = st.two_layer_effective_modulus(k, a["fastener_stiffness"], a["slab_bending_stiffness"],
+                                          a["slab_width"], a["slab_support_stiffness"])
+    den = a["rail_bending_stiffness"] * k**4 + keff
+    # x = 0: add the analytic tail int_kmax^inf dk/(EI k^4) = 1/(3 EI kmax^3)
+    ref = (np.trapezoid(1.0 / den, k) + 1.0 / (3 * a["rail_bending_stiffness"] * 60.0**3)) / np.pi * p
+    assert st.two_layer_rail_deflection(0.0, p, **a) == pytest.approx(ref, rel=1e-9)
+    for x in (1.0, 4.0):  # oscillating tail bounded by 1/(EI kmax^4 x): rel < 1e-6
+        ref = np.trapezoid(np.cos(k * x) / den, k) / np.pi * p
+        assert st.two_layer_rail_deflection(x, p, **a) == pytest.approx(ref, rel=1e-6)
+    # moment at x = 0: integrand ~ 1/k^2, add the analytic tail P/(pi k_max)
+    ref = (np.trapezoid(a["rail_bending_stiffness"] * k**2 / den, k) + 1 / 60.0) / np.pi * p
+    assert st.two_layer_rail_moment(0.0, p, **a) == pytest.approx(ref, rel=1e-6)
+
+
+def test_two_layer_equilibrium(case1):
+    # int w dx = w_hat(0) = P / k_eff(0) = P (1/K_r + 1/(L/2 K_s))
+    rail, slab = case1
+    a = _args(case1)
+    p = 5e4
+    x = np.linspace(0.0, 60.0, 1201)
+    w = st.two_layer_rail_deflection(x, p, **a)
+    total = 2.0 * np.trapezoid(w, x)
+    expected = p * (1.0 / rail.fastener_stiffness + 1.0 / (0.5 * slab.width * slab.support_stiffness))
+    assert total == pytest.approx(expected, rel=2e-3)
+
+
+def test_two_layer_width_fraction_and_slab_stiffening(case1):
+    rail, slab = case1
+    p = 5e4
+    half = st.two_layer_rail_deflection(0.0, p, **_args(case1))
+    full = st.two_layer_rail_deflection(0.0, p, width_fraction=1.0, **_args(case1))
+    limp = st.two_layer_rail_deflection(0.0, p, **_args(case1, slab_bending_stiffness=0.0))
+    on_fasteners = st.winkler_deflection(0.0, p, rail.bending_stiffness, rail.fastener_stiffness)
+    assert on_fasteners < full < half < limp
+
+
+def test_case2_stiffer_slab_deflects_less(case1, case2):
+    w1 = st.two_layer_rail_deflection(0.0, 5e4, **_args(case1))
+    w2 = st.two_layer_rail_deflection(0.0, 5e4, **_args(case2))
+    assert w2 < w1
+
+
+# --- air, mass, checks --------------------------------------------------------
+
+def test_air_layer_stiffness():
+    # gamma p0 = 1.4 * 101325 Pa = 1.41855e5 Pa; rho0 c0^2 at 20 C:
+    # 1.204 kg/m^3 * (343.2 m/s)^2 = 1.4182e5 Pa (Kinsler & Frey)
+    d = 0.1
+    assert st.air_layer_stiffness(d) == pytest.approx(1.41855e6, rel=1e-12)
+    assert st.air_layer_stiffness(d) == pytest.approx(1.204 * 343.2**2 / d, rel=1e-3)
+    assert st.support_stiffness_with_air(1e7, d) == pytest.approx(1e7 + 1.41855e6)
+
+
+def test_mass_for_resonance_appendix_a(case1):
+    # K_s = rho_s omega_os^2 (eq. 2.5b), so the target f0 = 62.8/2pi returns rho_s
+    _, slab = case1
+    m = st.mass_for_resonance(slab.support_stiffness, 62.8 / (2 * math.pi))
+    assert m == pytest.approx(150 * 0.45359237 / FT**2, rel=1e-12)  # 150 lb/ft^2
+
+
+def test_checks():
+    r = st.check_deflection(0.004, 0.005)
+    assert r.passed and r.name == "rail_deflection" and r.limit == 0.005
+    assert not st.check_bending_stress(-2e8, 1.5e8).passed
+    assert st.check_resonance_band(8.0).passed
+    assert st.check_resonance_band(25.0).passed
+    low = st.check_resonance_band(7.9)
+    assert not low.passed and low.limit == 8.0 and "static-load" in low.reason
+    assert not st.check_resonance_band(25.1).passed
