@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import signal
 import sys
 from pathlib import Path
@@ -91,6 +92,11 @@ def main(argv=None) -> int:
         print("reportgen: interrupted; nothing was written", file=sys.stderr)
         return 130
     except BrokenPipeError:  # pragma: no cover
+        return 1
+    except Exception as err:  # an internal error: one line, or the traceback on request
+        if os.environ.get("REPORTGEN_DEBUG"):
+            raise
+        print(f"reportgen: internal error: {type(err).__name__}: {err} (set REPORTGEN_DEBUG=1 for the traceback)", file=sys.stderr)
         return 1
 
 

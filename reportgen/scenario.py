@@ -102,6 +102,11 @@ PlateBendingStiffness = _quantity(units.PLATE_BENDING_STIFFNESS)
 SecondMoment = _quantity(units.SECOND_MOMENT)
 Frequency = _quantity(units.FREQUENCY)
 PerLength4 = _quantity(units.PER_LENGTH4)
+Force = _quantity(units.FORCE)
+Mass = _quantity(units.MASS)
+Speed = _quantity(units.SPEED)
+SectionModulus = _quantity(units.SECTION_MODULUS)
+Stiffness = _quantity(units.STIFFNESS)
 
 
 class _Strict(BaseModel):
@@ -206,6 +211,7 @@ class Support(_Strict):
     stiffness_per_length: Optional[StiffnessPerLength] = None
     resonance_frequency: Optional[Frequency] = None
     static_deflection: Optional[Length] = None
+    air_gap: Optional[Length] = Field(default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)")
     damping: Damping
 
     @model_validator(mode="after")
@@ -239,6 +245,7 @@ class Rail(_Strict):
     youngs_modulus: Optional[Modulus] = None
     second_moment_of_area: Optional[SecondMoment] = None
     position: Length = Field(description="y0, distance of the rail from the slab edge")
+    section_modulus: Optional[SectionModulus] = Field(default=None, description="rail section modulus for the bending stress check")
     fastener: Fastener
 
     @model_validator(mode="after")
@@ -278,6 +285,69 @@ class Track(_Strict):
             if not self.rail.position.si < self.slab.width.si:
                 raise ValueError(f"expected rail.position inside the slab width ({self.slab.width.given}), got {self.rail.position.given!r}")
         return self
+
+
+class Train(_Strict):
+    """The train, for static deflection/stress checks and passage frequencies (§3.7, §4).
+
+    Cars of two trucks of two axles (Fig. 3.14). Give ``truck_centres`` or
+    ``neighbouring_truck_distance`` (= car_length - truck_centres).
+    """
+
+    axle_load: Optional[Force] = Field(default=None, description="fully loaded static axle load (both wheels)")
+    axle_spacing: Length = Field(description="truck wheelbase, axle to axle within a truck")
+    truck_centres: Optional[Length] = None
+    neighbouring_truck_distance: Optional[Length] = None
+    car_length: Length
+    cars: int = Field(default=1, ge=1, le=20)
+    unsprung_mass_per_wheel: Optional[Mass] = None
+    speeds: list[Speed] = Field(default_factory=list, max_length=10, description="passby speeds for passage frequencies")
+
+    @model_validator(mode="after")
+    def _geometry(self):
+        _exactly_one(self, ("truck_centres", "neighbouring_truck_distance"), "truck geometry")
+        tc = self.truck_centres_si
+        if not (self.axle_spacing.si <= tc <= self.car_length.si):
+            raise ValueError("expected axle_spacing <= truck_centres <= car_length")
+        return self
+
+    @property
+    def truck_centres_si(self) -> float:
+        if self.truck_centres is not None:
+            return self.truck_centres.si
+        return self.car_length.si - self.neighbouring_truck_distance.si
+
+    @property
+    def neighbouring_truck_distance_si(self) -> float:
+        return self.car_length.si - self.truck_centres_si
+
+
+class Limits(_Strict):
+    """Design limits for the static checks (§4: 'within limits set by safety and ride comfort')."""
+
+    rail_deflection: Optional[Length] = None
+    rail_bending_stress: Optional[Modulus] = None
+
+
+class FieldPassby(_Strict):
+    label: str = ""
+    speed: Speed
+
+
+class FieldData(_Strict):
+    """Values a field study reports (quoted, never invented); used by field-case reports."""
+
+    source: str = Field(description="where the values are quoted from")
+    measured_resonance: Optional[Frequency] = None
+    predicted_resonance: Optional[Frequency] = None
+    measured_insertion_loss_at_resonance_db: Optional[Number] = None
+    stated_damping_ratio: Optional[DampingRatio] = Field(default=None, description="damping the source infers")
+    laboratory_damping_ratio: Optional[list[DampingRatio]] = Field(default=None, min_length=1, max_length=2)
+    pad_stiffness: Optional[Stiffness] = None
+    pad_stiffness_range: Optional[list[Stiffness]] = Field(default=None, min_length=2, max_length=2)
+    section_length: Optional[Length] = None
+    slab_length: Optional[Length] = None
+    train_length: Optional[Length] = None
 
 
 class FrequencyGrid(_Strict):
@@ -322,6 +392,9 @@ class Scenario(_Strict):
     title: str = Field(min_length=1, max_length=200)
     description: str = ""
     track: Track
+    train: Optional[Train] = None
+    limits: Limits = Field(default_factory=Limits)
+    field: Optional[FieldData] = None
     frequency: FrequencyGrid = Field(default_factory=FrequencyGrid)
     report: ReportOptions = Field(default_factory=ReportOptions)
 

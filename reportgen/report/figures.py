@@ -108,12 +108,6 @@ def _to_svg(fig, fig_id: str) -> str:
     return text
 
 
-def _new(fig_id: str, figsize=None):
-    with plt.rc_context({**_RC, "svg.hashsalt": fig_id}):
-        fig, ax = plt.subplots(figsize=figsize or _RC["figure.figsize"], layout="constrained")
-    return fig, ax
-
-
 def render(fig_id: str, draw) -> str:
     """Run ``draw(fig, ax)`` inside the project's rc context and return SVG text."""
     with plt.rc_context({**_RC, "svg.hashsalt": fig_id}):
@@ -195,13 +189,6 @@ def sdof_spectrum(results: dict) -> Figure:
     return fig
 
 
-#: Figure builders in report order, each with the model it needs.
-BUILDERS = [
-    ("sdof", sdof_family),
-    ("sdof", sdof_spectrum),
-]
-
-
 def build_all(results: dict) -> list[Figure]:
     """Every figure the results support, numbered in report order."""
     figs = []
@@ -213,3 +200,123 @@ def build_all(results: dict) -> list[Figure]:
     for i, fig in enumerate(figs, start=1):
         fig.number = i
     return figs
+
+
+# --------------------------------------------------------------------------- field case
+
+
+def field_insertion_loss(results: dict) -> Figure | None:
+    """Field case: SDOF band insertion loss for the laboratory, inferred and stated damping,
+    with only the values the source states marked as such."""
+    fld = results.get("field")
+    if not fld or "bands" not in fld:
+        return None
+    b = fld["bands"]
+    st = fld["stated"]
+    fig = Figure(
+        id="field-insertion-loss",
+        title="Field case: predicted SDOF insertion loss in one-third-octave bands",
+        caption=("SDOF insertion loss (eq. 2.49, viscous damping, energy average over each one-third-octave band of "
+                 f"IEC 61260-1) at the measured resonance {fld['resonance_hz']:g} Hz, for the laboratory pad damping, the "
+                 "damping inferred from the measured insertion loss at resonance and the damping the source states. "
+                 "Markers: values stated in the source text (no measured curve is quoted; none is invented)."),
+    )
+    colors = ["#2e86c1", "#5dade2", DESIGN_COLOR, "#7d3c98", "#117a65"]
+
+    def draw(f, ax):
+        x = b["nominal_hz"]
+        for i, c in enumerate(b["curves"]):
+            ax.semilogx(x, c["insertion_loss_db"], "-o", ms=2.5, color=colors[i % len(colors)], label=c["label"])
+        if "measured_insertion_loss_at_resonance_db" in st:
+            ax.plot([fld["resonance_hz"]], [st["measured_insertion_loss_at_resonance_db"]], "k*", ms=11,
+                    label=f"stated: {st['measured_insertion_loss_at_resonance_db']:g} dB at resonance (§3.8)")
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.set_xlabel("One-third-octave band [Hz]")
+        ax.set_ylabel("Insertion loss [dB]")
+        ax.set_xlim(x[0] / 1.2, x[-1] * 1.2)
+        ax.legend(loc="upper left")
+
+    fig.svg = render(fig.id, draw)
+    fig.columns = [Series("band_nominal_hz", b["nominal_hz"]), Series("band_center_hz", b["center_hz"])] + [
+        Series(f"IL_dB_{c['label']}", c["insertion_loss_db"]) for c in b["curves"]]
+    if "measured_insertion_loss_at_resonance_db" in st:
+        fig.columns += [Series("stated_frequency_hz", [fld["resonance_hz"]]),
+                        Series("stated_insertion_loss_db", [st["measured_insertion_loss_at_resonance_db"]])]
+    return fig
+
+
+def field_claim(results: dict) -> Figure | None:
+    """§4 claim: IL(8 Hz design) − IL(25 Hz design) per band, for each damping model."""
+    fld = results.get("field")
+    claims = [c for c in (fld or {}).get("claims", []) if "difference_db" in c]
+    if not claims:
+        return None
+    fig = Figure(
+        id="field-8-vs-25",
+        title="§4 claim: advantage of an 8 Hz over a 25 Hz slab",
+        caption=("IL(f_os = 8 Hz) − IL(f_os = 25 Hz) of the SDOF model in one-third-octave bands, both designs with the "
+                 "same damping, for viscous (solid lines) and solid (dashed) damping. Shaded: the 5–10 dB the 1975 "
+                 "report claims (§4); dotted lines: the 31.5–125 Hz bands."),
+    )
+
+    def draw(f, ax):
+        cmap = plt.get_cmap("tab10")
+        for i, c in enumerate(claims):
+            ls = "-" if c["model"].startswith("viscous") else "--"
+            ax.semilogx(c["bands_nominal_hz"], c["difference_db"], ls, color=cmap((i // 2) % 10), lw=1.1, label=c["model"])
+        ax.axhspan(5.0, 10.0, color="#f5b041", alpha=0.25, lw=0)
+        for xv in (31.5, 125.0):
+            ax.axvline(xv, color="0.4", lw=0.6, ls=":")
+        ax.set_xlabel("One-third-octave band [Hz]")
+        ax.set_ylabel("IL(8 Hz) − IL(25 Hz) [dB]")
+        ax.legend(loc="upper left", fontsize=6.5)
+
+    fig.svg = render(fig.id, draw)
+    fig.columns = [Series("band_nominal_hz", claims[0]["bands_nominal_hz"])] + [
+        Series(f"dIL_dB_{c['model']}", c["difference_db"]) for c in claims]
+    return fig
+
+
+def passage_figure(results: dict) -> Figure | None:
+    """Passage frequencies of each passby against the resonance (Fig. 3.13 analogue)."""
+    pas = results.get("passage")
+    if not pas:
+        return None
+    f0 = pas["resonance_hz"]
+    fig = Figure(
+        id="passage-frequencies",
+        title="Static-load passage frequencies against the resonance",
+        caption=(f"Car, neighbouring-truck-pair and axle passage frequencies (V/length, §3.7, Fig. 3.13) for each passby "
+                 f"speed, and the resonance {f0:.3g} Hz with the ±1/3-octave window used by the check."),
+    )
+
+    def draw(f, ax):
+        marks = {"car": "s", "truck_pair": "^", "axle": "o"}
+        for i, p in enumerate(pas["passbys"]):
+            for k, m in marks.items():
+                ax.semilogx([p[k]], [i], m, color=f"C{i}", ms=6, label=f"{k.replace('_', ' ')}, {p['speed_given']}")
+                ax.annotate(f"{p[k]:.3g} Hz", (p[k], i), xytext=(4, 4), textcoords="offset points", fontsize=6.5)
+        ax.axvline(f0, color=DESIGN_COLOR, lw=1.5)
+        w = 2.0 ** pas["near_octaves"]
+        ax.axvspan(f0 / w, f0 * w, color=DESIGN_COLOR, alpha=0.1, lw=0)
+        ax.set_yticks(range(len(pas["passbys"])), [p["speed_given"] for p in pas["passbys"]])
+        ax.set_ylim(-0.7, len(pas["passbys"]) - 0.3)
+        ax.set_xlim(0.3, max(40.0, 2 * f0))
+        ax.set_xlabel("Frequency [Hz]")
+        ax.legend(loc="lower right", fontsize=6, ncols=2)
+
+    fig.svg = render(fig.id, draw)
+    fig.columns = [Series("speed_m_per_s", [p["speed_m_per_s"] for p in pas["passbys"]])] + [
+        Series(f"{k}_hz", [p[k] for p in pas["passbys"]]) for k in ("car", "truck_pair", "axle")]
+    return fig
+
+
+#: Figure builders in report order (the order of the report's sections), each
+#: with the model it needs; a builder may return None when its data are absent.
+BUILDERS = [
+    ("sdof", sdof_family),
+    ("sdof", sdof_spectrum),
+    ("sdof", passage_figure),
+    ("field", field_insertion_loss),
+    ("field", field_claim),
+]

@@ -102,6 +102,10 @@ def sections_for(results: dict) -> list[dict[str, str]]:
     ]
     if "sdof" in results["models"]:
         s.append({"id": "sdof", "title": "Single-degree-of-freedom model", "template": "sections/sdof.html.j2"})
+    if "passage" in results:
+        s.append({"id": "passage", "title": "Train passage frequencies", "template": "sections/passage.html.j2"})
+    if "field" in results["models"]:
+        s.append({"id": "field", "title": "Field case", "template": "sections/field.html.j2"})
     s.append({"id": "checks", "title": "Design checks", "template": "sections/checks.html.j2"})
     s.append({"id": "provenance", "title": "Provenance", "template": "sections/provenance.html.j2"})
     for i, sec in enumerate(s, start=1):
