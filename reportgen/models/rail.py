@@ -1,0 +1,153 @@
+"""Uncoupled rail: Euler beam on a damped Winkler foundation (fasteners on a
+rigid base), §2.3 of [1].
+
+Public API
+----------
+:func:`natural_frequency`
+    :math:`\\omega_{or} = \\sqrt{K_r/\\rho_r}` [rad/s] (eq. 2.2c).
+:func:`kappa1`
+    :math:`\\kappa_1 = K_r/E_rI_r` [m^-4] (eq. 2.2d).
+:func:`free_wavenumber4`
+    :math:`k_r^4 = \\kappa_1[(\\omega/\\omega_{or})^2 - 1]` [m^-4] (eq. 2.2b).
+:func:`dispersion_frequency`
+    :math:`\\omega_r(k) = \\sqrt{(E_rI_rk^4 + K_r)/\\rho_r}` [rad/s] (eq. 2.2 inverted).
+:func:`point_receptance`
+    Driving-point receptance :math:`\\xi(0)/q` of the infinite rail [m/N], closed form.
+:func:`point_impedance`
+    :math:`z_r = q/(-j\\omega\\xi(0))` [N s/m].
+
+Derivation of the point receptance
+----------------------------------
+With :math:`e^{-j\\omega t}`, :math:`e^{+jk x}` and
+:math:`K_r^* = K_r(1-j\\delta_r)` the transformed rail equation is
+:math:`(E_rI_r k^4 + K_r^* - \\rho_r\\omega^2)\\hat\\xi = \\hat q`. Put
+:math:`a^4 = (K_r^* - \\rho_r\\omega^2)/E_rI_r`. For :math:`a^4 > 0`,
+:math:`\\int_{-\\infty}^{\\infty} dk/(k^4 + a^4) = \\pi/(\\sqrt2 a^3)`; the
+result is analytic in :math:`a^4` off the negative real axis, and with
+:math:`\\delta_r > 0`, :math:`\\operatorname{Im} a^4 < 0` always, so the
+principal fourth root continues it:
+
+.. math:: \\frac{\\xi(0)}{q} = \\frac{1}{2\\pi}\\int\\frac{dk}{E_rI_r(k^4+a^4)}
+          = \\frac{1}{2\\sqrt2\\,E_rI_r\\,a^3}
+          = \\frac{\\sqrt2}{4E_rI_r\\,a^3}.
+
+Static check: :math:`a = \\sqrt2\\beta`, :math:`\\beta = (K_r/4E_rI_r)^{1/4}`
+gives :math:`\\xi(0) = q\\beta/(2K_r)` (Hetényi 1946). Undamped, above
+:math:`\\omega_{or}`: :math:`a = |k_r|e^{-j\\pi/4}` and
+:math:`\\xi(0)/q = (-1 + j)/(4E_rI_r|k_r|^3)` (near field + propagating wave,
+cf. eq. 2.17a).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from reportgen.models.parameters import RailParameters
+
+__all__ = [
+    "natural_frequency",
+    "kappa1",
+    "free_wavenumber4",
+    "dispersion_frequency",
+    "point_receptance",
+    "point_impedance",
+]
+
+
+def natural_frequency(rail: RailParameters) -> float:
+    """Rigid-body rail-on-fastener frequency :math:`\\omega_{or}` [rad/s] (eq. 2.2c).
+
+    Examples
+    --------
+    >>> from reportgen.models.parameters import RailParameters
+    >>> round(natural_frequency(RailParameters(50.0, 4.0e6, 2.0e7, 0.2)), 6)
+    632.455532
+    """
+    return float(np.sqrt(rail.fastener_stiffness / rail.mass_per_length))
+
+
+def kappa1(rail: RailParameters) -> float:
+    """:math:`\\kappa_1 = K_r / E_rI_r` [m^-4] (eq. 2.2d)."""
+    return rail.fastener_stiffness / rail.bending_stiffness
+
+
+def free_wavenumber4(rail: RailParameters, omega):
+    """Free-wave wavenumber of the uncoupled rail, :math:`k_r^4` [m^-4] (eq. 2.2b).
+
+    :math:`k_r^4 = \\kappa_1[(\\omega/\\omega_{or})^2 - 1]`; negative below
+    :math:`\\omega_{or}` (no propagating wave).
+
+    Parameters
+    ----------
+    rail : RailParameters
+    omega : array_like
+        Angular frequency [rad/s].
+
+    Returns
+    -------
+    ndarray
+        [m^-4].
+    """
+    w = np.asarray(omega, dtype=float)
+    return kappa1(rail) * ((w / natural_frequency(rail)) ** 2 - 1.0)
+
+
+def dispersion_frequency(rail: RailParameters, kx):
+    """Uncoupled rail dispersion curve :math:`\\omega_r(k_x)` [rad/s] (eq. 2.2 inverted).
+
+    :math:`\\omega_r^2 = (E_rI_rk_x^4 + K_r)/\\rho_r` (rail on a rigid base).
+    """
+    k = np.asarray(kx, dtype=float)
+    return np.sqrt((rail.bending_stiffness * k**4 + rail.fastener_stiffness) / rail.mass_per_length)
+
+
+def point_receptance(rail: RailParameters, omega, base_receptance=None):
+    """Driving-point receptance :math:`\\xi(0)/q` of the infinite rail [m/N].
+
+    Closed form :math:`1/(2\\sqrt2 E_rI_r a^3)`, :math:`a^4 = (K^* -
+    \\rho_r\\omega^2)/E_rI_r`, principal root (see module docstring; the
+    uncoupled-rail limit of eq. 2.18). With ``base_receptance`` the fastener
+    is in series with a locally reacting base of receptance
+    :math:`G` [m^2/N] (per unit length): :math:`K^* = 1/(1/K_r^* + G)`.
+
+    Parameters
+    ----------
+    rail : RailParameters
+    omega : array_like
+        [rad/s].
+    base_receptance : array_like, optional
+        [m^2/N]; default rigid base (0).
+
+    Returns
+    -------
+    ndarray of complex
+        [m/N].
+
+    Examples
+    --------
+    Static value equals Hetényi's :math:`\\beta/(2K_r)`:
+
+    >>> from reportgen.models.parameters import RailParameters
+    >>> r = RailParameters(50.0, 4.0e6, 2.0e7, 0.0)
+    >>> beta = (2.0e7 / (4 * 4.0e6)) ** 0.25
+    >>> bool(np.isclose(point_receptance(r, 0.0).real, beta / (2 * 2.0e7), rtol=1e-13))
+    True
+    """
+    w = np.asarray(omega, dtype=float)
+    k_star = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
+    if base_receptance is not None:
+        k_star = 1.0 / (1.0 / k_star + np.asarray(base_receptance))
+    a4 = (k_star - rail.mass_per_length * w**2) / rail.bending_stiffness
+    a4 = np.asarray(a4, dtype=complex)
+    a = a4**0.25  # principal branch
+    return 1.0 / (2.0 * np.sqrt(2.0) * rail.bending_stiffness * a**3)
+
+
+def point_impedance(rail: RailParameters, omega):
+    """Driving-point impedance :math:`z_r = q/(-j\\omega\\xi(0))` [N s/m] of the uncoupled rail.
+
+    Uncoupled-rail limit of eq. 2.18 (velocity :math:`-j\\omega\\xi` for
+    :math:`e^{-j\\omega t}`).
+    """
+    w = np.asarray(omega, dtype=float)
+    return 1.0 / (-1j * w * point_receptance(rail, w))

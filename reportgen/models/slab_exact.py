@@ -1,0 +1,827 @@
+"""Exact coupled rail / floating-slab model in the wavenumber domain (§2.4-2.6,
+Appendix C of [1]), without the single-mode and light-damping approximations
+of eq. 2.29-2.31.
+
+Model
+-----
+For each real along-track wavenumber :math:`k_x` and frequency :math:`\\omega`
+(time :math:`e^{-j\\omega t}`, space :math:`e^{+jk_xx}`, eq. C.3, C.6) the
+transformed eq. C.1 are solved exactly in the cross-modes
+:math:`\\psi_n(y;k_x)` of the free-edge strip (:mod:`reportgen.models.strip_modes`,
+all modes of the discretisation, including the rocking mode the report omits):
+
+* slab modal dynamic stiffness per unit length
+  :math:`Z_n = L\\,[B_n(k_x) + K_s^* - \\rho_s\\omega^2]` [N/m^2], with the
+  modal bending stiffness :math:`B_n = D\\lambda_n = D(\\gamma_n^4 + k_x^4)`
+  [N/m^3] (eq. C.5b multiplied by :math:`\\rho_sL\\omega_{or}^2/\\kappa_2`);
+* slab line receptance at the rail, :math:`G = \\sum_n \\psi_n(y_0)^2/Z_n` [m^2/N];
+* fastener in series, :math:`k_{eff} = 1/(1/K_r^* + G)` [N/m^2];
+* rail, :math:`\\hat\\xi/\\hat q = 1/(E_rI_rk_x^4 - \\rho_r\\omega^2 + k_{eff})` [m^2/N] (eq. C.7a);
+* fastener line force :math:`\\hat f = k_{eff}\\hat\\xi`, slab modal response
+  :math:`\\hat w_n/\\hat q = \\psi_n(y_0)\\hat f/(\\hat q Z_n)` [m^2/N] (eq. C.7b);
+* floor pressure :math:`K_s^*\\hat w` (eq. 2.22, 2.24).
+
+Integrated spectrum of the tunnel-floor force (eq. 2.26-2.28), per unit
+excitation spectrum,
+
+.. math:: \\frac{\\Pi_{F_n}}{S_q} = \\frac{1}{2\\pi}\\int_{-\\infty}^{\\infty}
+   |K_s^*|^2 L \\left|\\frac{\\hat w_n}{\\hat q}\\right|^2 dk_x \\quad [m^{-2}],
+
+evaluated on :math:`k_x \\ge 0` (the integrand is even) by a vectorised
+adaptive Gauss-Kronrod (7/15) quadrature over all frequencies at once, seeded
+with breakpoints at the free-wave wavenumbers of the uncoupled rail, the
+rail-blocked slab modes and the undamped coupled branches. The strip modal data
+are tabulated once on a k_x grid and interpolated with cubic splines.
+
+Public API
+----------
+:func:`integrated_force_spectrum`
+    ``(rail, slab, frequency_hz, *, rtol=1e-3, n_elements=20, modes=None)`` ->
+    :class:`ForceSpectrumResult` (``.total`` [m^-2], ``.per_mode`` (n_modes, n_freq)
+    [m^-2], ``.frequency_hz``).
+:func:`rail_receptance`
+    ``(rail, slab, frequency_hz, *, rtol=1e-6, n_elements=20, modes=None)`` ->
+    complex :math:`\\xi(0)/q` [m/N].
+:func:`rail_impedance`
+    :math:`z_r = q/(-j\\omega\\xi(0))` [N s/m] (exact counterpart of eq. 2.18).
+:func:`coupled_dispersion`
+    ``(rail, slab, kx, *, n_elements=20)`` -> :class:`DispersionResult` [rad/s] (Fig. 2.7).
+:func:`coincidence_frequencies`
+    ``(rail, slab, f_max_hz, *, n_elements=20)`` -> ndarray [Hz] (eq. C.16).
+:func:`mode_transmissibility`
+    ``(rail, slab, kx, frequency_hz, *, n_elements=20)`` -> ndarray (n_modes, n_freq) [-] (eq. 2.25).
+:func:`wavenumber_response`
+    ``(rail, slab, kx, frequency_hz, *, y=None, n_elements=20)`` -> :class:`WavenumberResponse`:
+    :math:`\\hat\\xi/\\hat q`, :math:`\\hat f/\\hat q`, :math:`\\hat w_n/\\hat q`, slab field and
+    floor pressure on a y grid.
+:func:`rigid_slab_force_spectrum`
+    Closed-form :math:`\\Pi_F/S_q` [m^-2] for a cross-rigid, locally reacting
+    mass-spring slab.
+:class:`StripModalTable`, :class:`KxIndependentModes`
+    Cross-mode data providers (``width``, ``n_modes``, ``bending(kx)``
+    [N/m^3], ``psi_y0(kx)`` [-]). Any object with these members can be passed as
+    ``modes=`` (e.g. a floating-tie model with cross-modes independent of
+    :math:`k_x` and no along-track bending).
+
+References
+----------
+.. [1] J.E. Manning, D.C. Hyland, G. Tocci, *Vibration Prediction Model for
+   Floating-Slab Rail Transit Track*, UMTA-MA-06-0025-75-13, US DOT, 1975.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import CubicSpline
+from scipy.optimize import brentq
+
+from reportgen.models.parameters import RailParameters, SlabParameters
+from reportgen.models.strip_modes import StripModes
+
+__all__ = [
+    "StripModalTable",
+    "KxIndependentModes",
+    "ForceSpectrumResult",
+    "DispersionResult",
+    "integrated_force_spectrum",
+    "rail_receptance",
+    "rail_impedance",
+    "coupled_dispersion",
+    "coincidence_frequencies",
+    "mode_transmissibility",
+    "rigid_slab_force_spectrum",
+    "wavenumber_response",
+    "WavenumberResponse",
+]
+
+# ---------------------------------------------------------------------------
+# Gauss-Kronrod 7/15 (QUADPACK qk15)
+_XGK = np.array(
+    [
+        0.991455371120812639206854697526329,
+        0.949107912342758524526189684047851,
+        0.864864423359769072789712788640926,
+        0.741531185599394439863864773280788,
+        0.586087235467691130294144845693013,
+        0.405845151377397166906606412076961,
+        0.207784955007898467600689403773245,
+        0.0,
+    ]
+)
+_WGK = np.array(
+    [
+        0.022935322010529224963732008058970,
+        0.063092092629978553290700663189204,
+        0.104790010322250183839876322541518,
+        0.140653259715525918745189590510238,
+        0.169004726639267902826583426598550,
+        0.190350578064785409913256402421014,
+        0.204432940075298892414161999234649,
+        0.209482141084727828012999174891714,
+    ]
+)
+_WG = np.array(
+    [
+        0.129484966168869693270611432679082,
+        0.279705391489276667901467771423780,
+        0.381830050505118944950369775488975,
+        0.417959183673469387755102040816327,
+    ]
+)
+_NODES = np.concatenate([-_XGK[:-1], [0.0], _XGK[:-1][::-1]])
+_WK = np.concatenate([_WGK[:-1], [_WGK[-1]], _WGK[:-1][::-1]])
+_WGF = np.zeros(15)
+_WGF[[1, 3, 5]] = _WG[:3]
+_WGF[[13, 11, 9]] = _WG[:3]
+_WGF[7] = _WG[3]
+
+
+def _adaptive_gk(func, breakpoints, rtol, atol=0.0, max_iter=60, max_intervals=2_000_000):
+    """Vectorised global-adaptive GK15 on many independent integrals.
+
+    ``func(k, iw)`` -> (P, m) values at points ``k`` for integral index ``iw``.
+    ``breakpoints`` is a list (one per integral) of sorted 1-D arrays.
+    Returns (integrals (n, m), error (n,), n_evaluations).
+    """
+    n = len(breakpoints)
+    a = np.concatenate([bp[:-1] for bp in breakpoints])
+    b = np.concatenate([bp[1:] for bp in breakpoints])
+    iw = np.concatenate([np.full(len(bp) - 1, i) for i, bp in enumerate(breakpoints)])
+    keep = b > a
+    a, b, iw = a[keep], b[keep], iw[keep]
+
+    def evaluate(a, b, iw):
+        half = 0.5 * (b - a)
+        mid = 0.5 * (b + a)
+        x = mid[:, None] + half[:, None] * _NODES[None, :]
+        f = func(x.ravel(), np.repeat(iw, 15)).reshape(x.shape + (-1,))
+        ik = half[:, None] * np.einsum("q,iqm->im", _WK, f)
+        ig = half[:, None] * np.einsum("q,iqm->im", _WGF, f)
+        err = np.abs((ik - ig).sum(axis=1))
+        return ik, err
+
+    val, err = evaluate(a, b, iw)
+    n_eval = 15 * a.size
+    for _ in range(max_iter):
+        tot = np.zeros((n, val.shape[1]), dtype=val.dtype)
+        np.add.at(tot, iw, val)
+        scale = np.abs(tot.sum(axis=1))
+        e_tot = np.bincount(iw, weights=err, minlength=n)
+        cnt = np.bincount(iw, minlength=n)
+        tol = np.maximum(rtol * scale, atol)
+        conv = e_tot <= tol
+        if np.all(conv) or a.size > max_intervals:
+            break
+        tau = tol / np.maximum(cnt, 1)
+        split = (~conv[iw]) & (err > tau[iw])
+        if not np.any(split):
+            break
+        m = 0.5 * (a[split] + b[split])
+        na = np.concatenate([a[split], m])
+        nb = np.concatenate([m, b[split]])
+        niw = np.concatenate([iw[split], iw[split]])
+        nval, nerr = evaluate(na, nb, niw)
+        n_eval += 15 * na.size
+        ks = ~split
+        a = np.concatenate([a[ks], na])
+        b = np.concatenate([b[ks], nb])
+        iw = np.concatenate([iw[ks], niw])
+        val = np.concatenate([val[ks], nval])
+        err = np.concatenate([err[ks], nerr])
+    tot = np.zeros((n, val.shape[1]), dtype=val.dtype)
+    np.add.at(tot, iw, val)
+    e_tot = np.bincount(iw, weights=err, minlength=n)
+    return tot, e_tot, n_eval
+
+
+# ---------------------------------------------------------------------------
+# Cross-mode data providers
+
+
+class StripModalTable:
+    """Free-edge strip cross-modes (eq. B.3-B.5) tabulated on a k_x grid, cubic-spline interpolated.
+
+    Parameters
+    ----------
+    slab : SlabParameters
+    k_max : float
+        Largest wavenumber of the table [rad/m].
+    n_elements : int, optional
+        Finite elements across the width (``2*(n_elements+1)`` modes, all kept).
+    n_table : int, optional
+        Number of table wavenumbers (sinh-graded from 0 to ``k_max``).
+
+    Notes
+    -----
+    :math:`\\gamma_n^4(k_x)` and :math:`\\psi_n(y_0;k_x)` are smooth and even
+    in :math:`k_x`; the splines are clamped to zero slope at :math:`k_x = 0`.
+    :math:`k_x^4` is added exactly in :meth:`bending`.
+    """
+
+    def __init__(self, slab: SlabParameters, k_max: float, n_elements: int = 20, n_table: int = 400):
+        self.slab = slab
+        self.width = float(slab.width)
+        self.strip = StripModes(slab, n_elements=n_elements)
+        self.n_modes = self.strip.n_modes
+        c = 1.0 / self.width
+        u = np.linspace(0.0, np.arcsinh(k_max / c), n_table)
+        self.k_table = c * np.sinh(u)
+        self.k_table[-1] = k_max
+        self.k_max = float(k_max)
+        ms = self.strip.solve(self.k_table)
+        self.gamma4_table = ms.gamma4
+        self.psi_table = ms.psi_y0
+        data = np.concatenate([ms.gamma4, ms.psi_y0], axis=1)
+        self._spline = CubicSpline(self.k_table, data, axis=0, bc_type=((1, np.zeros(data.shape[1])), "not-a-knot"))
+
+    def _eval(self, kx):
+        k = np.abs(np.asarray(kx, dtype=float))
+        d = self._spline(k)
+        return k, d[..., : self.n_modes], d[..., self.n_modes :]
+
+    def bending(self, kx):
+        """Modal bending stiffness :math:`D(\\gamma_n^4 + k_x^4)` [N/m^3], shape (..., n_modes)."""
+        k, g4, _ = self._eval(kx)
+        return self.slab.bending_stiffness * (g4 + k[..., None] ** 4)
+
+    def psi_y0(self, kx):
+        """:math:`\\psi_n(y_0; k_x)` [-], shape (..., n_modes)."""
+        return self._eval(kx)[2]
+
+    def bending_and_psi(self, kx):
+        """Both of the above in one spline evaluation."""
+        k, g4, p = self._eval(kx)
+        return self.slab.bending_stiffness * (g4 + k[..., None] ** 4), p
+
+
+class KxIndependentModes:
+    """Cross-modes independent of k_x, with no along-track bending (floating ties, §2.10).
+
+    The plug-in for a floating-tie model (§2.10 of [1]) or for a locally reacting
+    slab: :math:`B_n` and :math:`\\psi_n(y_0)` are constants.
+
+    Parameters
+    ----------
+    width : float
+        :math:`L` [m] (modes normalised to :math:`\\int\\psi^2 = L`).
+    bending : array_like
+        :math:`B_n` [N/m^3] (e.g. :math:`D\\gamma_n^4(0)`).
+    psi_y0 : array_like
+        :math:`\\psi_n(y_0)` [-].
+    """
+
+    def __init__(self, width, bending, psi_y0):
+        self.width = float(width)
+        self._b = np.atleast_1d(np.asarray(bending, dtype=float))
+        self._p = np.atleast_1d(np.asarray(psi_y0, dtype=float))
+        self.n_modes = self._b.size
+
+    def bending(self, kx):
+        """[N/m^3], shape (..., n_modes)."""
+        k = np.asarray(kx, dtype=float)
+        return np.broadcast_to(self._b, k.shape + (self.n_modes,))
+
+    def psi_y0(self, kx):
+        """[-], shape (..., n_modes)."""
+        k = np.asarray(kx, dtype=float)
+        return np.broadcast_to(self._p, k.shape + (self.n_modes,))
+
+    def bending_and_psi(self, kx):
+        return self.bending(kx), self.psi_y0(kx)
+
+
+def _bending_and_psi(modes, k):
+    if hasattr(modes, "bending_and_psi"):
+        return modes.bending_and_psi(k)
+    return modes.bending(k), modes.psi_y0(k)
+
+
+# ---------------------------------------------------------------------------
+# Core wavenumber-domain solution
+
+
+def _complex(k, eta):
+    return k * (1.0 - 1j * eta)
+
+
+def _response(rail, slab, modes, k, omega):
+    """Exact wavenumber-domain solution at points (k, omega), both shape (P,).
+
+    Returns xi/q [m^2/N], w_n/q [m^2/N] (P, n_modes).
+    """
+    kr = _complex(rail.fastener_stiffness, rail.fastener_loss_factor)
+    ks = _complex(slab.support_stiffness, slab.support_loss_factor)
+    bend, psi = _bending_and_psi(modes, k)
+    z = modes.width * (bend + (ks - slab.mass_per_area * omega[:, None] ** 2))
+    g = np.sum(psi**2 / z, axis=-1)
+    keff = 1.0 / (1.0 / kr + g)
+    xi = 1.0 / (rail.bending_stiffness * k**4 - rail.mass_per_length * omega**2 + keff)
+    wn = psi * (keff * xi)[:, None] / z
+    return xi, wn
+
+
+def _k_top(rail, slab, omega_max):
+    """Upper wavenumber beyond which the integrands are negligible [rad/m]."""
+    c = [
+        (rail.fastener_stiffness / rail.bending_stiffness) ** 0.25,
+        (max(rail.mass_per_length * omega_max**2, rail.fastener_stiffness) / rail.bending_stiffness) ** 0.25,
+        (max(slab.mass_per_area * omega_max**2, slab.support_stiffness) / slab.bending_stiffness) ** 0.25,
+        np.pi / slab.width,
+    ]
+    return 12.0 * max(c)
+
+
+def _breakpoints(rail, slab, modes, omega, k_top, grade=(1e-3, 1e-2, 0.1), n_uniform=10, full=False):
+    """Per-frequency breakpoints at free-wave wavenumbers (k >= 0) [rad/m]."""
+    n_k = 300
+    kg = np.linspace(0.0, k_top, n_k) if not hasattr(modes, "k_table") else modes.k_table
+    bend, psi = _bending_and_psi(modes, kg)  # (n_k, N)
+    L = modes.width
+    kr = rail.fastener_stiffness
+    rho_s, ks = slab.mass_per_area, slab.support_stiffness
+    # branches: omega^2(k), each monotone-ised
+    branches = []
+    branches.append((rail.bending_stiffness * kg**4 + kr) / rail.mass_per_length)  # rail, slab blocked
+    if full:
+        branches.append(rail.bending_stiffness * kg**4 / rail.mass_per_length)  # rail-like, k_eff -> 0
+        branches.extend(((bend + ks + kr * psi**2 / L) / rho_s).T)  # slab modes, rail blocked
+        branches.extend(((bend + ks) / rho_s).T)  # uncoupled slab modes
+    # undamped coupled branches (modal form; rail + N modes), lowest few
+    n_low = min(modes.n_modes, 6)
+    N = modes.n_modes
+    K = np.zeros((kg.size, N + 1, N + 1))
+    K[:, 0, 0] = rail.bending_stiffness * kg**4 + kr
+    K[:, 0, 1:] = -kr * psi
+    K[:, 1:, 0] = -kr * psi
+    idx = np.arange(N)
+    K[:, 1 + idx, 1 + idx] = L * (bend + ks)
+    K[:, 1:, 1:] += kr * psi[:, :, None] * psi[:, None, :]
+    s = 1.0 / np.sqrt(np.concatenate([[rail.mass_per_length], np.full(N, rho_s * L)]))
+    K = K * s[None, :, None] * s[None, None, :]
+    ev = np.linalg.eigvalsh(K)[:, : n_low + 1]
+    branches.extend(ev.T)
+    w2 = omega**2
+    pts = []
+    for br in branches:
+        br = np.maximum.accumulate(br)
+        kk = np.interp(w2, br, kg, left=np.nan, right=np.nan)
+        pts.append(kk)
+    pts = np.array(pts).T  # (n_w, n_br)
+    out = []
+    grade = np.asarray(grade, dtype=float)
+    for i in range(omega.size):
+        p = pts[i][np.isfinite(pts[i]) & (pts[i] > 0) & (pts[i] < k_top)]
+        g = np.concatenate([p, (p[:, None] * (1 + grade)).ravel(), (p[:, None] * (1 - grade)).ravel()])
+        bp = np.unique(np.concatenate([[0.0, k_top], g[(g > 0) & (g < k_top)], k_top * 2.0 ** -np.arange(n_uniform)]))
+        out.append(bp)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# Public results
+
+
+@dataclass(frozen=True)
+class ForceSpectrumResult:
+    """Integrated spectrum of the tunnel-floor force per unit force spectrum.
+
+    Attributes
+    ----------
+    frequency_hz : ndarray, shape (n_freq,)
+        [Hz].
+    total : ndarray, shape (n_freq,)
+        :math:`\\Pi_F/S_q` [m^-2] (eq. 2.27/2.28).
+    per_mode : ndarray, shape (n_modes, n_freq)
+        :math:`\\Pi_{F_n}/S_q` [m^-2], mode order of :mod:`~reportgen.models.strip_modes`.
+    error_estimate : ndarray, shape (n_freq,)
+        Gauss-Kronrod error estimate of ``total`` [m^-2] (pessimistic).
+    n_evaluations : int
+        Number of (k_x, omega) integrand points.
+    """
+
+    frequency_hz: np.ndarray
+    total: np.ndarray
+    per_mode: np.ndarray
+    error_estimate: np.ndarray
+    n_evaluations: int
+
+
+@dataclass(frozen=True)
+class DispersionResult:
+    """Coupled and uncoupled dispersion curves (Fig. 2.3, 2.7).
+
+    Attributes
+    ----------
+    kx : ndarray, shape (n_k,)
+        [rad/m].
+    coupled : ndarray, shape (n_k, n_dof + 1)
+        Undamped coupled angular frequencies, ascending [rad/s].
+    rail : ndarray, shape (n_k,)
+        Uncoupled rail (slab blocked), :math:`\\sqrt{(E_rI_rk^4+K_r)/\\rho_r}` [rad/s].
+    slab : ndarray, shape (n_k, n_modes)
+        Uncoupled slab modes (no rail), :math:`\\sqrt{(D\\lambda_n + K_s)/\\rho_s}` [rad/s].
+    """
+
+    kx: np.ndarray
+    coupled: np.ndarray
+    rail: np.ndarray
+    slab: np.ndarray
+
+
+def integrated_force_spectrum(
+    rail: RailParameters,
+    slab: SlabParameters,
+    frequency_hz,
+    *,
+    rtol: float = 1e-3,
+    n_elements: int = 20,
+    modes=None,
+) -> ForceSpectrumResult:
+    """Exact integrated spectrum of the tunnel-floor force (eq. 2.26-2.28).
+
+    .. math:: \\frac{\\Pi_F}{S_q} = \\sum_n \\frac{1}{\\pi}\\int_0^{\\infty}
+       |K_s^*|^2 L\\left|\\frac{\\hat w_n(k_x,\\omega)}{\\hat q}\\right|^2 dk_x
+
+    Parameters
+    ----------
+    rail : RailParameters
+    slab : SlabParameters
+    frequency_hz : array_like
+        Frequencies [Hz] (> 0).
+    rtol : float, optional
+        Relative tolerance of the adaptive k_x quadrature (on the GK error
+        estimate of the total, which is pessimistic).
+    n_elements : int, optional
+        Finite elements across the width (all ``2*(n_elements+1)`` modes used).
+    modes : object, optional
+        Cross-mode provider (``width``, ``n_modes``, ``bending``, ``psi_y0``);
+        default :class:`StripModalTable` of ``slab``.
+
+    Returns
+    -------
+    ForceSpectrumResult
+        ``total`` and ``per_mode`` [m^-2].
+
+    Examples
+    --------
+    Appendix A, case 1 (translation and rocking modes first):
+
+    >>> from reportgen.models.parameters import RailParameters, SlabParameters
+    >>> ft, lb = 0.3048, 0.45359237
+    >>> lbf = lb * 9.80665
+    >>> ei = 1.02e7 * lbf * ft**2
+    >>> rail = RailParameters(34 * lb / ft, ei, 0.0410 / ft**4 * ei, 0.2)
+    >>> slab = SlabParameters(150 * lb / ft**2, 5.04e8 * lbf * ft / 12, 10 * ft, 0.15,
+    ...                       150 * lb / ft**2 * 62.8**2, 0.1, 2.646 * ft)
+    >>> r = integrated_force_spectrum(rail, slab, [10.0, 100.0])
+    >>> print(np.round(r.total, 4), np.round(r.per_mode[:2, 1], 5))
+    [3.4965 0.0191] [0.01068 0.00823]
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    omega = 2 * np.pi * f
+    k_top = _k_top(rail, slab, omega.max())
+    if modes is None:
+        modes = StripModalTable(slab, k_top, n_elements=n_elements)
+    k_top = min(k_top, getattr(modes, "k_max", np.inf))
+    ks2 = slab.support_stiffness**2 * (1 + slab.support_loss_factor**2)
+    L = modes.width
+
+    def func(k, iw):
+        _, wn = _response(rail, slab, modes, k, omega[iw])
+        return (ks2 * L / np.pi) * (wn.real**2 + wn.imag**2)
+
+    bps = _breakpoints(rail, slab, modes, omega, k_top)
+    tot, err, nev = _adaptive_gk(func, bps, rtol)
+    per_mode = tot.T
+    return ForceSpectrumResult(f, per_mode.sum(axis=0), per_mode, err, nev)
+
+
+def rail_receptance(
+    rail: RailParameters,
+    slab: SlabParameters,
+    frequency_hz,
+    *,
+    rtol: float = 1e-6,
+    n_elements: int = 20,
+    modes=None,
+):
+    """Driving-point receptance of the rail on the coupled slab, :math:`\\xi(0)/q` [m/N].
+
+    :math:`(1/2\\pi)\\int\\hat\\xi/\\hat q\\,dk_x` (eq. C.12 at x = 0) with the
+    exact :math:`\\hat\\xi` (all cross-modes). The tail beyond the last table
+    wavenumber :math:`K` is added analytically,
+    :math:`\\int_K^\\infty dk/(E_rI_rk^4 + c) \\approx 1/(3E_rI_rK^3) - c/(7E_r^2I_r^2K^7)`.
+
+    Parameters
+    ----------
+    rail, slab : parameters
+    frequency_hz : array_like
+        [Hz].
+    rtol : float, optional
+        Quadrature tolerance.
+    n_elements : int, optional
+    modes : object, optional
+        Cross-mode provider, see :func:`integrated_force_spectrum`.
+
+    Returns
+    -------
+    ndarray of complex
+        [m/N].
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    omega = 2 * np.pi * f
+    k_top = _k_top(rail, slab, omega.max())
+    if modes is None:
+        modes = StripModalTable(slab, k_top, n_elements=n_elements)
+    k_top = min(k_top, getattr(modes, "k_max", np.inf))
+
+    def func(k, iw):
+        xi, _ = _response(rail, slab, modes, k, omega[iw])
+        return (xi / np.pi)[:, None]
+
+    bps = _breakpoints(rail, slab, modes, omega, k_top)
+    tot, _, _ = _adaptive_gk(func, bps, rtol)
+    ei = rail.bending_stiffness
+    kr = _complex(rail.fastener_stiffness, rail.fastener_loss_factor)
+    c = kr - rail.mass_per_length * omega**2
+    tail = 1.0 / (3 * ei * k_top**3) - c / (7 * ei**2 * k_top**7)
+    return tot[:, 0] + tail / np.pi
+
+
+def rail_impedance(rail: RailParameters, slab: SlabParameters, frequency_hz, **kwargs):
+    """Driving-point impedance :math:`z_r = q/(-j\\omega\\xi(0))` [N s/m] of the coupled rail.
+
+    Exact counterpart of eq. 2.18 (Fig. 2.8). Keyword arguments go to
+    :func:`rail_receptance`.
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    return 1.0 / (-1j * 2 * np.pi * f * rail_receptance(rail, slab, f, **kwargs))
+
+
+def coupled_dispersion(rail: RailParameters, slab: SlabParameters, kx, *, n_elements: int = 20) -> DispersionResult:
+    """Undamped coupled dispersion curves (eq. C.5 / C.10c zeros, Fig. 2.7) and the uncoupled curves (eq. 2.2, 2.4, Fig. 2.3).
+
+    For each real :math:`k_x` the generalized eigenproblem of the rail DOF plus
+    the strip finite-element DOFs (fastener spring :math:`K_r` between the rail
+    and the slab at :math:`y_0`, support :math:`K_s`) gives :math:`\\omega^2`.
+
+    Parameters
+    ----------
+    rail, slab : parameters
+    kx : array_like
+        [rad/m].
+    n_elements : int, optional
+
+    Returns
+    -------
+    DispersionResult
+        [rad/s].
+    """
+    kx = np.abs(np.atleast_1d(np.asarray(kx, dtype=float)))
+    sm = StripModes(slab, n_elements=n_elements)
+    ndof = sm.n_dof
+    nrow = sm._y0_shape
+    D, mu = slab.bending_stiffness, sm.mu
+    kr, ks = rail.fastener_stiffness, slab.support_stiffness
+    # rebuild FE stiffness pieces in physical coordinates
+    lc = np.linalg.inv(sm._linv)
+    K2 = lc @ sm._A2 @ lc.T
+    K1 = lc @ sm._A1 @ lc.T
+    KC = lc @ sm._AC @ lc.T
+    Mfe = sm.M
+    n = ndof + 1
+    K = np.zeros((kx.size, n, n))
+    k2 = kx[:, None, None] ** 2
+    K[:, 1:, 1:] = D * (K2[None] - mu * k2 * KC[None] + 2 * (1 - mu) * k2 * K1[None] + k2**2 * Mfe[None])
+    K[:, 1:, 1:] += ks * Mfe[None] + kr * np.outer(nrow, nrow)[None]
+    K[:, 0, 0] = rail.bending_stiffness * kx**4 + kr
+    K[:, 0, 1:] = -kr * nrow
+    K[:, 1:, 0] = -kr * nrow
+    M = np.zeros((n, n))
+    M[0, 0] = rail.mass_per_length
+    M[1:, 1:] = slab.mass_per_area * Mfe
+    li = np.linalg.inv(np.linalg.cholesky(M))
+    ev = np.linalg.eigvalsh(li[None] @ K @ li.T[None])
+    coupled = np.sqrt(np.maximum(ev, 0.0))
+    w_rail = np.sqrt((rail.bending_stiffness * kx**4 + kr) / rail.mass_per_length)
+    lam = sm.solve(kx).lam
+    w_slab = np.sqrt(np.maximum(D * lam + ks, 0.0) / slab.mass_per_area)
+    return DispersionResult(kx, coupled, w_rail, w_slab)
+
+
+def coincidence_frequencies(
+    rail: RailParameters, slab: SlabParameters, f_max_hz: float, *, n_elements: int = 20, mode: int = 0
+):
+    """Structural-wave coincidence frequencies (eq. C.16) [Hz].
+
+    Exact crossings, for real :math:`k_x > 0`, of the rail curve with the slab
+    blocked, :math:`\\omega_r^2 = (E_rI_rk^4+K_r)/\\rho_r`, and the first
+    (translation) slab mode with the rail blocked,
+    :math:`\\omega_1^2 = (D\\lambda_1(k) + K_s + K_r\\psi_1(y_0)^2/L)/\\rho_s`.
+
+    Parameters
+    ----------
+    rail, slab : parameters
+    f_max_hz : float
+        Only crossings below this frequency are returned [Hz].
+    n_elements : int, optional
+    mode : int, optional
+        Strip mode index (0 = translation, the report's "first mode", as in
+        eq. C.16; 1 = rocking, which the report omits; ...).
+
+    Returns
+    -------
+    ndarray
+        Ascending coincidence frequencies [Hz]; empty if none.
+
+    Examples
+    --------
+    >>> from reportgen.models.parameters import RailParameters, SlabParameters
+    >>> ft, lb = 0.3048, 0.45359237
+    >>> lbf = lb * 9.80665
+    >>> rail = RailParameters(34 * lb / ft, 1.02e7 * lbf * ft**2, 0.0410 / ft**4 * 1.02e7 * lbf * ft**2, 0.2)
+    >>> d2 = 1.4 * 5.04e8 * lbf * ft / 12
+    >>> slab = SlabParameters(150 * lb / ft**2, d2, 10 * ft, 0.15, 150 * lb / ft**2 * 62.8**2, 0.1, 2.646 * ft)
+    >>> print(np.round(coincidence_frequencies(rail, slab, 500.0), 1))  # Case 2, §2.6.1: "~200 Hz"
+    [206.1]
+    """
+    sm = StripModes(slab, n_elements=n_elements)
+    w_max = 2 * np.pi * f_max_hz
+    k_end = 1.5 * (max(rail.mass_per_length, slab.mass_per_area) * w_max**2 / min(rail.bending_stiffness, slab.bending_stiffness)) ** 0.25
+    L = slab.width
+
+    def diff(k):
+        ms = sm.solve(k)
+        w1 = (
+            slab.bending_stiffness * ms.lam[:, mode]
+            + slab.support_stiffness
+            + rail.fastener_stiffness * ms.psi_y0[:, mode] ** 2 / L
+        ) / slab.mass_per_area
+        wr = (rail.bending_stiffness * ms.kx**4 + rail.fastener_stiffness) / rail.mass_per_length
+        return wr - w1, wr
+
+    kg = np.linspace(1e-6 * k_end, k_end, 2000)
+    d, _ = diff(kg)
+    out = []
+    for i in np.nonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]:
+        kc = brentq(lambda k: diff(k)[0][0], kg[i], kg[i + 1], xtol=1e-14, rtol=1e-13)
+        wc = np.sqrt(diff(kc)[1][0])
+        if wc <= w_max:
+            out.append(wc / (2 * np.pi))
+    return np.array(sorted(out))
+
+
+@dataclass(frozen=True)
+class WavenumberResponse:
+    """Exact response to a unit line load at one wavenumber (eq. C.7 solved exactly).
+
+    Shapes: (n_k, n_freq) and (n_k, n_freq, n_modes) / (n_k, n_freq, n_y).
+
+    Attributes
+    ----------
+    kx : ndarray
+        [rad/m].
+    frequency_hz : ndarray
+        [Hz].
+    rail : ndarray of complex
+        :math:`\\hat\\xi/\\hat q` [m^2/N].
+    fastener_force : ndarray of complex
+        :math:`\\hat f/\\hat q = k_{eff}\\hat\\xi/\\hat q` [-].
+    modal : ndarray of complex
+        :math:`\\hat w_n/\\hat q` [m^2/N].
+    y : ndarray or None
+        Cross-track grid [m].
+    slab : ndarray of complex or None
+        :math:`\\hat w(k_x, y)/\\hat q = \\sum_n \\psi_n(y)\\hat w_n/\\hat q` [m^2/N].
+    floor_pressure : ndarray of complex or None
+        :math:`K_s^*\\hat w/\\hat q` [1/m] (eq. 2.22/2.24).
+    """
+
+    kx: np.ndarray
+    frequency_hz: np.ndarray
+    rail: np.ndarray
+    fastener_force: np.ndarray
+    modal: np.ndarray
+    y: np.ndarray | None
+    slab: np.ndarray | None
+    floor_pressure: np.ndarray | None
+
+
+def wavenumber_response(rail: RailParameters, slab: SlabParameters, kx, frequency_hz, *, y=None, n_elements: int = 20):
+    """Exact rail, fastener, slab-modal and slab-field response at given (k_x, f) (eq. C.7, 2.22).
+
+    Uses the exact strip modes at each ``kx`` (no interpolation), all modes.
+
+    Parameters
+    ----------
+    rail, slab : parameters
+    kx : array_like
+        [rad/m].
+    frequency_hz : array_like
+        [Hz].
+    y : array_like, optional
+        Cross-track positions in [0, L] [m] for the slab field and floor pressure.
+    n_elements : int, optional
+
+    Returns
+    -------
+    WavenumberResponse
+    """
+    kx = np.abs(np.atleast_1d(np.asarray(kx, dtype=float)))
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    omega = 2 * np.pi * f
+    sm = StripModes(slab, n_elements=n_elements)
+    ms = sm.solve(kx)
+    kr = _complex(rail.fastener_stiffness, rail.fastener_loss_factor)
+    ks = _complex(slab.support_stiffness, slab.support_loss_factor)
+    L = slab.width
+    psi = ms.psi_y0[:, None, :]
+    z = L * (slab.bending_stiffness * ms.lam[:, None, :] + ks - slab.mass_per_area * omega[None, :, None] ** 2)
+    g = np.sum(psi**2 / z, axis=-1)
+    keff = 1.0 / (1.0 / kr + g)
+    xi = 1.0 / (rail.bending_stiffness * kx[:, None] ** 4 - rail.mass_per_length * omega[None, :] ** 2 + keff)
+    fr = keff * xi
+    wn = psi * fr[..., None] / z
+    field = pressure = None
+    if y is not None:
+        y = np.atleast_1d(np.asarray(y, dtype=float))
+        shapes = sm.psi_at(ms, y)  # (n_k, n_y, n_m)
+        field = np.einsum("kfm,kym->kfy", wn, shapes)
+        pressure = ks * field
+    return WavenumberResponse(kx, f, xi, fr, wn, y, field, pressure)
+
+
+def mode_transmissibility(rail: RailParameters, slab: SlabParameters, kx, frequency_hz, *, n_elements: int = 20):
+    """Constant-wavenumber modal transmissibility (eq. 2.25) [-].
+
+    :math:`T_{n,k_x}(\\omega) = L\\,|K_s^*\\hat w_n/\\hat q|`: the modal floor
+    force per unit length (modal pressure :math:`K_s^*\\hat w_n` times the
+    width, the modes having norm :math:`L`) per unit line load
+    :math:`\\hat q` at wavenumber :math:`k_x`. With this normalisation
+    :math:`\\Pi_F/S_q = (1/2\\pi)\\int\\sum_n T_{n,k_x}^2/L\\,dk_x` and, for the
+    translation mode at :math:`k_x = 0`, :math:`T_{1,0}` is the force
+    transmissibility of the two-DOF rail/slab chain, which tends to the product
+    of the two SDOF transmissibilities of eq. 2.53 in the light-rail limit
+    :math:`\\beta = \\rho_r/\\rho_sL \\to 0` at fixed :math:`\\omega_{or}`.
+
+    Parameters
+    ----------
+    rail, slab : parameters
+    kx : float
+        [rad/m].
+    frequency_hz : array_like
+        [Hz].
+    n_elements : int, optional
+
+    Returns
+    -------
+    ndarray, shape (n_modes, n_freq)
+        [-].
+    """
+    r = wavenumber_response(rail, slab, float(kx), frequency_hz, n_elements=n_elements)
+    ks = abs(_complex(slab.support_stiffness, slab.support_loss_factor))
+    return (slab.width * ks * np.abs(r.modal[0])).T
+
+
+def rigid_slab_force_spectrum(rail: RailParameters, slab: SlabParameters, frequency_hz):
+    """Closed-form :math:`\\Pi_F/S_q` [m^-2] for a cross-rigid, locally reacting slab.
+
+    Rail (Euler beam) on fasteners on a slab that moves only in translation,
+    without along-track bending: a mass :math:`\\rho_sL` on a spring
+    :math:`K_s^*L` per unit length. Then the rail sees a Winkler foundation
+    :math:`k_{eff} = 1/(1/K_r^* + 1/Z)`, :math:`Z = L(K_s^* - \\rho_s\\omega^2)`,
+    and with :math:`A = (k_{eff} - \\rho_r\\omega^2)/E_rI_r`, :math:`a = A^{1/4}`
+    (principal), using
+    :math:`\\int dk/|k^4 + A|^2 = \\frac{\\pi}{\\sqrt2}\\frac{a^{-3} - \\bar a^{-3}}{\\bar A - A}`,
+
+    .. math:: \\frac{\\Pi_F}{S_q} = |K_s^*|^2 L\\left|\\frac{k_{eff}}{Z}\\right|^2
+       \\frac{1}{2\\pi E_r^2I_r^2}\\frac{\\pi}{\\sqrt2}
+       \\frac{a^{-3} - \\bar a^{-3}}{\\bar A - A}.
+
+    (Eq. 2.27/2.28 with one mode :math:`\\psi = 1`; cf. the chained estimate
+    eq. 2.35-2.39.)
+
+    Parameters
+    ----------
+    rail, slab : parameters
+    frequency_hz : array_like
+        [Hz].
+
+    Returns
+    -------
+    ndarray
+        [m^-2].
+    """
+    w = 2 * np.pi * np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    kr = _complex(rail.fastener_stiffness, rail.fastener_loss_factor)
+    ks = _complex(slab.support_stiffness, slab.support_loss_factor)
+    L = slab.width
+    z = L * (ks - slab.mass_per_area * w**2)
+    keff = 1.0 / (1.0 / kr + 1.0 / z)
+    ei = rail.bending_stiffness
+    A = (keff - rail.mass_per_length * w**2) / ei
+    a = A**0.25
+    integral = (np.pi / np.sqrt(2)) * ((a**-3 - np.conj(a) ** -3) / (np.conj(A) - A)).real
+    return abs(ks) ** 2 * L * np.abs(keff / z) ** 2 * integral / (2 * np.pi * ei**2)
