@@ -55,20 +55,19 @@ def _run(args) -> int:
                 status = EXIT_BAD_INPUT
         return status
 
-    from reportgen.compute import compute
+    from reportgen import kinds
     from reportgen.report.render import atomic_write_text, results_json
 
     sc, text = scn.load(args.scenario)
-    results = compute(sc, text)
+    kind = kinds.KINDS[sc.kind]
+    results = kind.compute(sc, text)
     if args.command == "compute":
         if args.out == "-":
             sys.stdout.write(results_json(results))
         else:
             atomic_write_text(Path(args.out), results_json(results))
         return 0
-    from reportgen.report.render import render_report
-
-    render_report(sc, results, text, Path(args.out))
+    kind.render(sc, results, text, Path(args.out))
     print(f"wrote {args.out}/report.html, report.pdf, results.json")
     return 0
 

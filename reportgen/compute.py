@@ -15,6 +15,9 @@ import reportgen
 from reportgen.analysis import field as field_analysis
 from reportgen.analysis import passage as passage_analysis
 from reportgen.analysis import sdof as sdof_analysis
+from reportgen.analysis import slab as slab_analysis
+from reportgen.analysis import static as static_analysis
+from reportgen.analysis import ties as ties_analysis
 from reportgen.analysis.common import scenario_inputs, as_list, frequency_grid
 from reportgen.scenario import Scenario, sha256_text
 
@@ -33,8 +36,11 @@ def software_versions() -> dict[str, str]:
     return out
 
 
-def compute(sc: Scenario, scenario_text: str) -> dict[str, Any]:
-    """Run every model the scenario describes and return the results contract."""
+def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str, Any]:
+    """Run every model the scenario describes and return the results contract.
+
+    ``full=False`` computes only what :func:`reportgen.analysis.metrics.design_metrics`
+    needs (for sweeps); the keys it fills mean the same as in a full run."""
     f = frequency_grid(sc)
     s = sdof_analysis.compute_sdof(sc, f)
     models = ["sdof"]
@@ -51,16 +57,38 @@ def compute(sc: Scenario, scenario_text: str) -> dict[str, Any]:
         "checks": list(s["checks"]),
     }
     f0 = results["derived"]["slab_resonance_hz"]
+    if sc.track.rail is not None:
+        if sc.track.system == "floating_ties":
+            sl = ties_analysis.compute_ties(sc, f)
+            models.append("floating_ties")
+            results["ties"] = sl["ties"]
+        else:
+            sl = slab_analysis.compute_slab(sc, f, full=full)
+            models.append("floating_slab")
+        results["derived"].update(sl["derived"])
+        results["spectra"].update(sl["spectra"])
+        results["slab"] = sl["slab"]
+        results["checks"].extend(sl["checks"])
+    st = static_analysis.compute_static(sc, f0)
+    if st is not None:
+        results["static"] = st
+        results["checks"].extend(st.pop("checks"))
+        for key in ("max_rail_deflection_m", "max_rail_stress_pa", "mass_per_length_for_target_kg_per_m"):
+            if key in st:
+                results["derived"][key] = st[key]
     pas = passage_analysis.compute_passage(sc, f0)
     if pas is not None:
         results["passage"] = pas
         results["derived"]["passage_frequencies_hz"] = [
             {k: p[k] for k in ("speed_m_per_s", "car", "truck_pair", "axle")} for p in pas["passbys"]]
         results["checks"].append(pas["check"])
-    fld = field_analysis.compute_field(sc, f0)
+    fld = field_analysis.compute_field(sc, f0) if full else None
     if fld is not None:
         results["field"] = fld
         models.append("field")
         if "adopted_damping_ratio" in fld:
             results["derived"]["inferred_damping_ratio"] = fld["adopted_damping_ratio"]
+    from reportgen.analysis.metrics import design_metrics
+
+    results["metrics"] = design_metrics(results)
     return results

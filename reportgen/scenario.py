@@ -209,6 +209,7 @@ class Support(_Strict):
 
     stiffness_per_area: Optional[StiffnessPerArea] = None
     stiffness_per_length: Optional[StiffnessPerLength] = None
+    stiffness_per_tie: Optional[Stiffness] = Field(default=None, description="pad stiffness under one tie (floating ties)")
     resonance_frequency: Optional[Frequency] = None
     static_deflection: Optional[Length] = None
     air_gap: Optional[Length] = Field(default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)")
@@ -218,7 +219,7 @@ class Support(_Strict):
     def _one(self):
         _exactly_one(
             self,
-            ("stiffness_per_area", "stiffness_per_length", "resonance_frequency", "static_deflection"),
+            ("stiffness_per_area", "stiffness_per_length", "stiffness_per_tie", "resonance_frequency", "static_deflection"),
             "support stiffness",
         )
         return self
@@ -263,17 +264,95 @@ class Rail(_Strict):
         return self.youngs_modulus.si * self.second_moment_of_area.si
 
 
+class Ties(_Strict):
+    """Floating ties (§2.10): concrete ties on resilient pads, smeared into an orthotropic
+    plate with no along-track bending or twisting stiffness."""
+
+    length: Length = Field(description="tie length across the track")
+    width: Length = Field(description="tie width along the track")
+    spacing: Length = Field(description="tie spacing along the track, centre to centre")
+    mass: Optional[Mass] = Field(default=None, description="mass of one tie")
+    density: Optional[Density] = None
+    depth: Optional[Length] = None
+    bending_stiffness: Optional[BendingStiffness] = Field(default=None, description="cross-track bending stiffness EI of one tie")
+    youngs_modulus: Optional[Modulus] = Field(default=None, description="with depth: EI = E width depth^3 / 12")
+    poisson_ratio: Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)] = 0.15
+
+    @model_validator(mode="after")
+    def _check(self):
+        if not self.width.si <= self.spacing.si:
+            raise ValueError(f"expected tie width <= spacing, got width {self.width.given!r}, spacing {self.spacing.given!r}")
+        if (self.mass is None) == (self.density is None):
+            raise ValueError("expected exactly one of mass, density (with depth) (tie mass)")
+        if self.density is not None and self.depth is None:
+            raise ValueError("expected depth with density")
+        if (self.bending_stiffness is None) == (self.youngs_modulus is None):
+            raise ValueError("expected exactly one of bending_stiffness, youngs_modulus (with depth) (tie bending stiffness)")
+        if self.youngs_modulus is not None and self.depth is None:
+            raise ValueError("expected depth with youngs_modulus")
+        return self
+
+    @property
+    def mass_si(self) -> float:
+        if self.mass is not None:
+            return self.mass.si
+        return self.density.si * self.depth.si * self.length.si * self.width.si
+
+    @property
+    def bending_stiffness_si(self) -> float:
+        if self.bending_stiffness is not None:
+            return self.bending_stiffness.si
+        return self.youngs_modulus.si * self.width.si * self.depth.si**3 / 12.0
+
+    @property
+    def mass_per_area_si(self) -> float:
+        """rho_s = m/(length x spacing) [kg/m^2], smeared along the track."""
+        return self.mass_si / (self.length.si * self.spacing.si)
+
+    @property
+    def cross_bending_stiffness_per_length_si(self) -> float:
+        """D_y = EI/spacing [N m], the smeared cross-track plate rigidity."""
+        return self.bending_stiffness_si / self.spacing.si
+
+
 class Track(_Strict):
     """The track system. ``slab`` + ``support`` for the SDOF model; add ``rail``
     (and slab stiffness, width, Poisson ratio) for the full floating-slab model."""
 
-    system: Literal["floating_slab"] = "floating_slab"
-    slab: Slab
+    system: Literal["floating_slab", "floating_ties"] = "floating_slab"
+    slab: Optional[Slab] = None
+    ties: Optional[Ties] = None
     support: Support
     rail: Optional[Rail] = None
 
+    @property
+    def mass_per_area_si(self) -> float:
+        """Mass per unit area of the floating element [kg/m^2] (slab, or ties smeared)."""
+        return self.slab.mass_per_area_si if self.system == "floating_slab" else self.ties.mass_per_area_si
+
+    @property
+    def width_si(self) -> Optional[float]:
+        """Width L of the floating element across the track [m] (slab width or tie length)."""
+        if self.system == "floating_ties":
+            return self.ties.length.si
+        return self.slab.width.si if self.slab.width is not None else None
+
     @model_validator(mode="after")
     def _full(self):
+        if self.system == "floating_ties":
+            if self.ties is None or self.slab is not None:
+                raise ValueError("expected a ties block and no slab block for system floating_ties")
+            if self.rail is None:
+                raise ValueError("expected a rail block for system floating_ties")
+            if self.support.damping.table is not None:
+                raise ValueError("expected a constant support loss_factor or damping_ratio for floating ties")
+            if not self.rail.position.si < self.ties.length.si:
+                raise ValueError(f"expected rail.position inside the tie length ({self.ties.length.given}), got {self.rail.position.given!r}")
+            return self
+        if self.slab is None or self.ties is not None:
+            raise ValueError("expected a slab block (and no ties block) for system floating_slab")
+        if self.support.stiffness_per_tie is not None:
+            raise ValueError("expected support.stiffness_per_tie only with system floating_ties")
         if self.support.stiffness_per_length is not None and self.slab.width is None:
             raise ValueError("expected slab.width when the support stiffness is given per unit length")
         if self.rail is not None:
@@ -282,6 +361,9 @@ class Track(_Strict):
                                       ("slab.poisson_ratio", self.slab.poisson_ratio)) if v is None]
             if missing:
                 raise ValueError(f"expected {', '.join(missing)} for the full floating-slab model (a rail is given)")
+            if self.support.damping.table is not None:
+                raise ValueError("expected a constant support loss_factor or damping_ratio for the full floating-slab model "
+                                 "(a frequency-dependent damping table is supported by the SDOF model only)")
             if not self.rail.position.si < self.slab.width.si:
                 raise ValueError(f"expected rail.position inside the slab width ({self.slab.width.given}), got {self.rail.position.given!r}")
         return self
@@ -327,6 +409,7 @@ class Limits(_Strict):
 
     rail_deflection: Optional[Length] = None
     rail_bending_stress: Optional[Modulus] = None
+    target_resonance: Optional[Frequency] = Field(default=None, description="report the mass per length that tunes the supports to it (§4)")
 
 
 class FieldPassby(_Strict):
@@ -400,8 +483,16 @@ class Scenario(_Strict):
 
 
 def json_schema() -> dict:
-    """The JSON Schema of a scenario file (for editors)."""
-    schema = Scenario.model_json_schema()
+    """The JSON Schema of a scenario file of any kind (for editors)."""
+    from typing import Union
+
+    from pydantic import TypeAdapter
+
+    from reportgen import kinds
+
+    models = [k.model for k in kinds.KINDS.values()]
+    union = models[0] if len(models) == 1 else Union[tuple(models)]  # noqa: UP007
+    schema = TypeAdapter(union).json_schema()
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["title"] = "reportgen scenario"
     return schema
@@ -494,8 +585,8 @@ def _friendly(err: dict) -> str:
     return f"{m}, got {inp!r}"
 
 
-def load_text(text: str, file: str = "<string>") -> Scenario:
-    """Validate scenario ``text``; raise :class:`ScenarioError` on any problem."""
+def parse_yaml(text: str, file: str = "<string>") -> tuple[dict, _Located]:
+    """YAML text -> plain data and the position of every key and value."""
     if not text.strip():
         raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping (see `reportgen schema`)")
     try:
@@ -519,13 +610,20 @@ def load_text(text: str, file: str = "<string>") -> Scenario:
         raise
     except yaml.YAMLError as exc:
         raise ScenarioError(file, 1, 1, "", f"YAML error: {str(exc).splitlines()[0]}") from None
+    return data, located
+
+
+def validate(model_cls, data: dict, located: _Located, file: str, prefix: tuple = ()):
+    """Validate plain data with a pydantic model; errors become one located ScenarioError.
+
+    ``prefix`` is the path of ``data`` inside the document (for embedded blocks)."""
     try:
-        return Scenario.model_validate(data)
+        return model_cls.model_validate(data)
     except ValidationError as exc:
         errors = exc.errors(include_url=False)
         placed = []
         for e in errors:
-            loc = tuple(e["loc"])
+            loc = tuple(prefix) + tuple(e["loc"])
             prefer_key = e["type"] == "extra_forbidden"
             line, col = located.lookup(loc, prefer_key=prefer_key)
             placed.append((e["type"] == "missing", line, col, loc, e))
@@ -536,7 +634,32 @@ def load_text(text: str, file: str = "<string>") -> Scenario:
         raise ScenarioError(file, line, col, path, _friendly(e)) from None
 
 
-def load(path: str | Path) -> tuple[Scenario, str]:
+#: Scenario kinds: ``kind:`` value -> pydantic model. Other kinds (comparison,
+#: sweep) register themselves here from their own modules (see reportgen.kinds).
+KIND_MODELS: dict[str, type] = {}
+
+
+def load_text(text: str, file: str = "<string>", base_dir: Path | None = None):
+    """Validate scenario ``text`` of any kind; raise :class:`ScenarioError` on any problem.
+
+    ``base_dir`` is where paths inside the scenario (e.g. the designs of a
+    comparison) are resolved; default the directory of ``file``."""
+    from reportgen import kinds  # registers every kind
+
+    data, located = parse_yaml(text, file)
+    kind = data.get("kind", "design")
+    if kind not in kinds.KINDS:
+        line, col = located.lookup(("kind",))
+        allowed = ", ".join(repr(k) for k in kinds.KINDS)
+        raise ScenarioError(file, line, col, "kind", f"expected one of {allowed}, got {kind!r}")
+    model = validate(kinds.KINDS[kind].model, data, located, file)
+    if base_dir is None:
+        base_dir = Path(file).resolve().parent if file and not file.startswith("<") else Path.cwd()
+    kinds.KINDS[kind].after_load(model, Path(base_dir), located, file)
+    return model
+
+
+def load(path: str | Path) -> tuple[Any, str]:
     """Load and validate a scenario file. Returns the model and its raw text."""
     p = Path(path)
     try:

@@ -52,12 +52,14 @@ def air_stiffness_per_area(sc: Scenario) -> float:
 
 def support_pad_stiffness_per_area(sc: Scenario) -> float:
     """Stiffness of the supports themselves [N/m^3], without entrained air."""
-    sup, slab = sc.track.support, sc.track.slab
-    m = slab.mass_per_area_si
+    sup, tr = sc.track.support, sc.track
+    m = tr.mass_per_area_si
     if sup.stiffness_per_area is not None:
         return sup.stiffness_per_area.si
     if sup.stiffness_per_length is not None:
-        return sup.stiffness_per_length.si / slab.width.si
+        return sup.stiffness_per_length.si / tr.width_si
+    if sup.stiffness_per_tie is not None:
+        return sup.stiffness_per_tie.si / (tr.ties.length.si * tr.ties.spacing.si)
     if sup.resonance_frequency is not None:
         return m * (2.0 * np.pi * sup.resonance_frequency.si) ** 2
     f0 = float(sdof.resonance_from_static_deflection(sup.static_deflection.si))

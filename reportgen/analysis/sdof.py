@@ -19,8 +19,8 @@ SUMMARY_FREQUENCIES_HZ = (8.0, 16.0, 31.5, 63.0, 125.0, 250.0)
 
 def compute_sdof(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
     """SDOF model (§1.3, §2.9): derived quantities, spectra, family, checks."""
-    slab = sc.track.slab
-    m = slab.mass_per_area_si
+    m = sc.track.mass_per_area_si
+    width = sc.track.width_si
     ks = support_stiffness_per_area(sc)
     f0 = float(sdof.resonance_frequency(ks, m))
     kind, damping = damping_on_grid(sc, f, f0)
@@ -66,10 +66,10 @@ def compute_sdof(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
         "sdof_peak_frequency_hz": float(fine[ipk]),
         "sdof_unity_crossing_hz": float(f0 * np.sqrt(2.0)),
     }
-    if slab.width is not None:
-        derived["slab_width_m"] = slab.width.si
-        derived["slab_mass_per_length_kg_per_m"] = m * slab.width.si
-        derived["support_stiffness_per_length_n_per_m2"] = ks * slab.width.si
+    if width is not None:
+        derived["slab_width_m"] = width
+        derived["slab_mass_per_length_kg_per_m"] = m * width
+        derived["support_stiffness_per_length_n_per_m2"] = ks * width
     lo, hi = RESONANCE_RANGE_HZ
     ok = lo <= f0 <= hi
     checks = [{

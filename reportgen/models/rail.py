@@ -151,3 +151,55 @@ def point_impedance(rail: RailParameters, omega):
     """
     w = np.asarray(omega, dtype=float)
     return 1.0 / (-1j * w * point_receptance(rail, w))
+
+
+def rigid_base_integrated_force_spectrum(rail: RailParameters, width: float, frequency_hz):
+    r"""Integrated floor-force spectrum with the track bonded to the floor [m^-2].
+
+    The reference for the exact-model insertion loss: the same rail and
+    fasteners on a slab rigidly bonded to the tunnel floor, the fastener line
+    force :math:`\hat f = K_r^*\hat\xi` spread uniformly over the width
+    :math:`L` (pressure :math:`\hat f/L`). With eq. 2.26-2.28 of [1]:
+
+    .. math:: \frac{\Pi_F^{rigid}}{S_q} = \frac{1}{2\pi L}\int_{-\infty}^{\infty}
+       \left|\frac{K_r^*}{E_rI_rk_x^4 - \rho_r\omega^2 + K_r^*}\right|^2 dk_x
+
+    Parameters
+    ----------
+    rail : RailParameters
+    width : float
+        Slab width :math:`L` [m].
+    frequency_hz : array_like
+        [Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`\Pi_F^{rigid}/S_q` [m^-2].
+
+    Examples
+    --------
+    Static limit: :math:`\frac{1}{\pi L}\int_0^\infty dk/(1+k^4/\kappa_1)^2 =
+    3\kappa_1^{1/4}/(8\sqrt{2}\,L)` for a massless, undamped rail:
+
+    >>> r = RailParameters(1e-9, 1.0, 16.0, 0.0)
+    >>> v = rigid_base_integrated_force_spectrum(r, 1.0, 1e-6)[0]
+    >>> round(float(v / (3 * 2.0 / (8 * np.sqrt(2.0)))), 6)
+    1.0
+    """
+    from scipy.integrate import quad_vec
+
+    omega = 2 * np.pi * np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    kr = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
+    ei = rail.bending_stiffness
+    c = kr - rail.mass_per_length * omega**2
+    scale = np.abs(c / ei) ** 0.25  # wavenumber scale of each frequency
+
+    def integrand(u):
+        # k = scale * u / (1 - u), u in [0, 1)
+        k = scale * u / (1.0 - u)
+        dk = scale / (1.0 - u) ** 2
+        return np.abs(kr / (ei * k**4 + c)) ** 2 * dk
+
+    val, _ = quad_vec(integrand, 0.0, 1.0, epsrel=1e-10, epsabs=0.0, points=[0.5])
+    return val / (np.pi * width)

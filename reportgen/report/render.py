@@ -102,6 +102,8 @@ def sections_for(results: dict) -> list[dict[str, str]]:
     ]
     if "sdof" in results["models"]:
         s.append({"id": "sdof", "title": "Single-degree-of-freedom model", "template": "sections/sdof.html.j2"})
+    if "floating_slab" in results["models"]:
+        s.append({"id": "slab", "title": "Full floating-slab model", "template": "sections/slab.html.j2"})
     if "passage" in results:
         s.append({"id": "passage", "title": "Train passage frequencies", "template": "sections/passage.html.j2"})
     if "field" in results["models"]:

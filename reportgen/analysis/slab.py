@@ -1,0 +1,311 @@
+"""Full floating-slab analysis (§2 of the 1975 report): the exact wavenumber-domain
+model and every 1975 approximation on the same design, as plain data (SI).
+
+Everything here calls the physics core; figures and templates only present it.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from reportgen.analysis.common import as_list
+from reportgen.analysis.params import rail_parameters, slab_parameters
+from reportgen.models import bands, rail as rail_model, slab_1975, slab_exact, strip_modes
+from reportgen.models.parameters import RailParameters, SlabParameters
+from reportgen.models.sdof import transmissibility_solid
+from reportgen.scenario import Scenario
+
+#: Characteristic impedance of air at 20 °C, 1 atm [kg/(m^2 s)] (rho0 = 1.204 kg/m^3,
+#: c0 = 343.2 m/s; e.g. Kinsler & Frey, Fundamentals of Acoustics, table A10).
+RHO0_C0 = 1.204 * 343.2
+
+#: §2.11: "designs which minimize the integrated spectrum ... in the important
+#: frequency range from approximately 10 to 175 Hz are desired".
+WEIGHTED_RANGE_HZ = (10.0, 175.0)
+
+#: Octave bands (nominal Hz) quoted in summary tables (§4: the 31.5 Hz octave is "important").
+SUMMARY_OCTAVES_HZ = (16.0, 31.5, 63.0, 125.0)
+
+#: Number of finite elements across the slab width (convergence to 0.05 dB shown in
+#: tests/models/test_slab_exact.py).
+N_ELEMENTS = 20
+
+#: Strip-mode indices shown individually: translation, rocking, first three elastic modes.
+SHOWN_MODES = 5
+MODE_NAMES = ["translation (n=1)", "rocking (not in 1975)", "1st elastic (1975 n=2)", "2nd elastic (1975 n=3)",
+              "3rd elastic (1975 n=4)"]
+
+
+def db10(x) -> np.ndarray:
+    """10 log10 of a positive quantity (power-like)."""
+    return 10.0 * np.log10(np.asarray(x, dtype=float))
+
+
+def band_weighted(f: np.ndarray, y: np.ndarray, lo: float, hi: float) -> float:
+    """Band average (1/(hi-lo)) * integral of a sampled spectrum over [lo, hi]."""
+    return float(bands.band_average(f, y, np.array([lo]), np.array([hi]))[0])
+
+
+def octave_table(f: np.ndarray, spectra: dict[str, np.ndarray], fmin: float, fmax: float, fraction: int = 1):
+    """Band averages of sampled spectra over IEC 61260-1 bands that lie inside [fmin, fmax]."""
+    b = bands.fractional_octave_bands(max(fmin, 0.1), fmax, fraction)
+    keep = (b.lower >= fmin * (1 - 1e-12)) & (b.upper <= fmax * (1 + 1e-12))
+    b = bands.Bands(*(np.asarray(a)[keep] for a in b))
+    out = {"nominal_hz": as_list(b.nominal), "lower_hz": as_list(b.lower), "upper_hz": as_list(b.upper)}
+    for name, y in spectra.items():
+        out[name] = as_list(bands.band_average(f, y, b.lower, b.upper)) if len(b.nominal) else []
+    return out
+
+
+def exact_spectra(rail: RailParameters, slab: SlabParameters, f: np.ndarray, modes=None) -> dict[str, np.ndarray]:
+    """Exact Pi_F/S_q (total, per mode) and the rigid-mounting reference on the grid ``f`` [m^-2]."""
+    res = slab_exact.integrated_force_spectrum(rail, slab, f, n_elements=N_ELEMENTS, modes=modes)
+    ref = rail_model.rigid_base_integrated_force_spectrum(rail, slab.width, f)
+    return {"total": res.total, "per_mode": res.per_mode, "rigid": ref}
+
+
+def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str, Any]:
+    """Everything the full floating-slab report shows.
+
+    With ``full=False`` only what the design metrics need (exact Pi_F on ``f``, the
+    rigid-mounting reference, band tables, coincidence check), for sweeps."""
+    if not full:
+        return _compute_slab_metrics(sc, f)
+    rail, slab = rail_parameters(sc), slab_parameters(sc)
+    omega = 2 * np.pi * f
+    p = slab_1975.derived_parameters(rail, slab)
+    f_max = float(f[-1])
+    sm = strip_modes.StripModes(slab, n_elements=N_ELEMENTS)
+    m0 = sm.solve(0.0)
+    psi0 = m0.psi_y0[0]
+
+    # --- exact model, once, on the scenario grid united with a 1.25 Hz grid above 100 Hz
+    # (the 5 Hz bands of Figs. 2.12/2.13 need it where the log grid is coarser than 5 Hz)
+    fb_max = min(f_max, 500.0)
+    f_lin = np.arange(100.0, fb_max + 1e-9, 1.25)
+    fu = np.union1d(f, f_lin[(f_lin > f[0]) & (f_lin < f_max)])
+    ex = exact_spectra(rail, slab, fu)
+    on_f = np.searchsorted(fu, f)
+    total, per_mode, rigid = ex["total"][on_f], ex["per_mode"][:, on_f], ex["rigid"][on_f]
+    receptance = slab_exact.rail_receptance(rail, slab, f, n_elements=N_ELEMENTS)
+    z_exact = 1.0 / (-1j * omega * receptance)
+    rec_rigid = rail_model.point_receptance(rail, omega)
+
+    # --- 1975 approximations as published (with the repairs in docs/errata.md)
+    light1 = slab_1975.integrated_spectrum_light_damping(omega, rail, slab, n=1, psi=1.0)
+    light_elastic = [slab_1975.integrated_spectrum_light_damping(omega, rail, slab, n=n, psi=float(psi0[n]))
+                     for n in (2, 3, 4)]
+    light_total = light1 + sum(light_elastic)
+    nonres_239 = slab_1975.nonresonant_integrated_spectrum_eq_2_39(omega, rail, slab)
+    nonres_239_printed = slab_1975.nonresonant_integrated_spectrum_eq_2_39_as_printed(omega, rail, slab)
+    nonres_chained = slab_1975.nonresonant_integrated_spectrum_chained(omega, rail, slab)
+    eq_2_54 = slab_1975.nonresonant_integrated_spectrum_eq_2_54(omega, rail, slab)
+    nonres_ok = slab_1975.nonresonant_valid(omega, rail, slab)
+    light_ratio = slab_1975.damping_to_coupling_ratio(rail, slab)
+    z_218 = slab_1975.rail_impedance_first_mode(omega, rail, slab)
+    z_218_printed = slab_1975.rail_impedance_first_mode_as_printed(omega, rail, slab)
+    t_2_53 = slab_1975.first_mode_zero_wavenumber_transmissibility(omega, rail, slab)
+    t_sdof = transmissibility_solid(f, p.omega_os / (2 * np.pi), slab.support_loss_factor)
+
+    # --- dispersion (Figs. 2.2, 2.3, 2.7) on kx up to where the rail curve reaches 1.2 f_max
+    w_top = 2 * np.pi * 1.2 * f_max
+    k_top = float(((rail.mass_per_length * w_top**2 - rail.fastener_stiffness) / rail.bending_stiffness) ** 0.25)
+    kx = np.linspace(0.0, k_top, 241)
+    disp = slab_exact.coupled_dispersion(rail, slab, kx, n_elements=N_ELEMENTS)
+    slab_approx = []
+    for n in (1, 2, 3, 4):
+        g4 = slab_1975.slab_cross_wavenumber(kx, n, slab.width) ** 4
+        slab_approx.append(np.sqrt(np.maximum(slab.bending_stiffness * (kx**4 + g4) + slab.support_stiffness, 0) / slab.mass_per_area))
+    # the rail curve for three fastener stiffnesses (Fig. 2.2): x 1/4, x 1, x 4
+    rail_family = [{"factor": fac, "omega": as_list(np.sqrt((rail.bending_stiffness * kx**4 + fac * rail.fastener_stiffness) / rail.mass_per_length))}
+                   for fac in (0.25, 1.0, 4.0)]
+
+    # --- mode shapes psi_2, psi_3 (1975 numbering; strip indices 2, 3) for several kx (Figs. 2.4, 2.5)
+    y = np.linspace(0.0, slab.width, 81)
+    kl_values = [0.0, 1.0, 3.0, 10.0, 30.0]
+    ms = sm.solve(np.array(kl_values) / slab.width)
+    shapes = sm.psi_at(ms, y)  # (n_k, n_y, n_modes)
+    shape_data = {}
+    for n_1975, j in ((2, 2), (3, 3)):
+        curves = []
+        for i, kl in enumerate(kl_values):
+            s = shapes[i, :, j]
+            s = s / -s[0]  # normalised to -1 at the free edge y = 0, as Figs. 2.4/2.5
+            curves.append({"kx_l": kl, "psi": as_list(s)})
+        limit = strip_modes.psi_large_kx_eq_2_7(n_1975, y, slab.width)
+        limit = limit / -limit[0]
+        shape_data[f"psi{n_1975}"] = {"curves": curves, "limit_eq_2_7": as_list(limit)}
+
+    # --- constant-wavenumber transmissibility, eq. 2.25 (Figs. 2.9, 2.10)
+    ratio = np.geomspace(0.3, 40.0, 400)
+    ft = ratio * p.omega_os / (2 * np.pi)
+    fig29 = []
+    for fac in (0.25, 1.0, 4.0):
+        r2 = RailParameters(rail.mass_per_length, rail.bending_stiffness, fac * rail.fastener_stiffness, rail.fastener_loss_factor)
+        t = slab_exact.mode_transmissibility(r2, slab, 0.0, ft, n_elements=N_ELEMENTS)
+        fig29.append({"fastener_factor": fac, "t_db": as_list(20 * np.log10(np.abs(t[0]).ravel()))})
+    t253 = slab_1975.first_mode_zero_wavenumber_transmissibility(2 * np.pi * ft, rail, slab)
+    fig210 = []
+    for kl in (0.0, 1.0, 2.0, 4.0, 8.0):
+        t = slab_exact.mode_transmissibility(rail, slab, kl / slab.width, ft, n_elements=N_ELEMENTS)
+        fig210.append({"kx_l": kl, "t_db": as_list(20 * np.log10(np.abs(t[2]).ravel()))})
+
+    # --- cut-ons and coincidence
+    cut_exact = np.sort(np.asarray(sm.cut_on_frequencies(), dtype=float)) / (2 * np.pi)
+    cut_1975 = [float(slab_1975.slab_cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi) for n in (1, 2, 3, 4)]
+    coinc = slab_exact.coincidence_frequencies(rail, slab, f_max, n_elements=N_ELEMENTS, mode=0)
+    coinc_rock = slab_exact.coincidence_frequencies(rail, slab, f_max, n_elements=N_ELEMENTS, mode=1)
+    coinc_1975 = slab_1975.coincidence_frequency(rail, slab, n=1)
+    in_range = [c for c in coinc if f[0] <= c <= f_max]
+
+    # --- 5 Hz bands (Figs. 2.12, 2.13): exact and light-damping first mode on a 1 Hz grid
+    cw = bands.constant_width_bands(5.0 * np.ceil(fu[0] / 5.0), 5.0 * np.floor(fb_max / 5.0), 5.0)
+    light5 = slab_1975.integrated_spectrum_light_damping(2 * np.pi * fu, rail, slab, n=1, psi=1.0)
+    lo5, up5 = cw.lower, cw.upper
+    band5 = {
+        "lower_hz": as_list(cw.lower), "upper_hz": as_list(cw.upper), "center_hz": as_list(cw.center),
+        "exact_total_db": as_list(db10(bands.band_average(fu, ex["total"], lo5, up5))),
+        "exact_mode1_db": as_list(db10(bands.band_average(fu, ex["per_mode"][0], lo5, up5))),
+        "light_damping_mode1_1975_db": as_list(db10(np.maximum(bands.band_average(fu, light5, lo5, up5), 1e-300))),
+    }
+
+    # --- radiated power, eq. 2.46 (sigma_rad = 1: [6] of the 1975 report above 70 Hz; used as an
+    # upper bound below 70 Hz, where the real radiation efficiency of the slab is smaller)
+    ks2 = slab.support_stiffness**2 * (1 + slab.support_loss_factor**2)
+    w_rad = RHO0_C0 * omega**2 * total / ks2
+
+    # --- metrics
+    lo, hi = WEIGHTED_RANGE_HZ
+    weighted = {}
+    if f[0] <= lo and f_max >= hi:
+        weighted = {"exact_db": 10 * np.log10(band_weighted(f, total, lo, hi)),
+                    "rigid_db": 10 * np.log10(band_weighted(f, rigid, lo, hi))}
+        weighted["insertion_loss_db"] = weighted["rigid_db"] - weighted["exact_db"]
+    octs = octave_table(f, {"exact": total, "rigid": rigid, "light": np.maximum(light_total, 1e-300),
+                            "nonres": nonres_239, "chained": nonres_chained}, float(f[0]), f_max, 1)
+    for key, name in (("light", "light_damping_1975_db"), ("nonres", "nonresonant_1975_db"), ("chained", "nonresonant_chained_db")):
+        octs[name] = as_list(db10(octs.pop(key)))
+    octs["exact_db"] = as_list(db10(octs.pop("exact")))
+    octs["insertion_loss_db"] = as_list(db10(octs.pop("rigid")) - np.array(octs["exact_db"]))
+    thirds = octave_table(f, {"exact": total}, float(f[0]), f_max, 3)
+    thirds["exact_db"] = as_list(db10(thirds.pop("exact")))
+
+    n_show = min(SHOWN_MODES, per_mode.shape[0])
+    share = per_mode[:n_show] / total
+    derived = {
+        "rail_resonance_hz": p.omega_or / (2 * np.pi),
+        "kappa1_per_m4": p.kappa1,
+        "kappa2_per_m4": p.kappa2,
+        "beta": p.beta,
+        "omega_or_over_omega_os": p.omega_or / p.omega_os,
+        "coupling_separation_per_m4": float(slab_1975.coupling_separation(p.kappa1, p.kappa2, p.beta)),
+        "coupling_separation_as_printed_per_m4": float(slab_1975.coupling_separation_as_printed(p.kappa1, p.kappa2, p.beta)),
+        "slab_bending_stiffness_n_m": slab.bending_stiffness,
+        "fastener_stiffness_per_length_n_per_m2": rail.fastener_stiffness,
+        "cross_mode_cutoffs_hz": as_list(cut_exact),
+        "cross_mode_cutoffs_1975_hz": cut_1975,
+        "psi_y0_at_kx0": as_list(psi0[:n_show]),
+        "coincidence_hz": as_list(coinc),
+        "coincidence_rocking_hz": as_list(coinc_rock),
+        "coincidence_hz_1975": (None if coinc_1975 is None else float(coinc_1975)),
+        "light_damping_ratio": light_ratio,
+        "light_damping_valid": bool(light_ratio < 0.1),
+        "nonresonant_valid_range_hz": ([float(f[nonres_ok].min()), float(f[nonres_ok].max())] if nonres_ok.any() else []),
+        "integrated_force_10_175_hz_db": weighted.get("exact_db"),
+        "insertion_loss_10_175_hz_db": weighted.get("insertion_loss_db"),
+        "peak_integrated_force_db": float(db10(total.max())),
+        "peak_integrated_force_hz": float(f[int(np.argmax(total))]),
+    }
+    spectra = {
+        "integrated_force_exact_db": as_list(db10(total)),
+        "integrated_force_rigid_mount_db": as_list(db10(rigid)),
+        "insertion_loss_exact_db": as_list(db10(rigid) - db10(total)),
+        "integrated_force_light_damping_1975_db": as_list(db10(np.maximum(light_total, 1e-300))),
+        "integrated_force_light_damping_mode1_1975_db": as_list(db10(np.maximum(light1, 1e-300))),
+        "integrated_force_nonresonant_1975_db": as_list(db10(nonres_239)),
+        "integrated_force_nonresonant_as_printed_1975_db": as_list(db10(nonres_239_printed)),
+        "integrated_force_nonresonant_chained_db": as_list(db10(nonres_chained)),
+        "integrated_force_eq_2_54_db": as_list(db10(eq_2_54)),
+        "nonresonant_valid": [bool(v) for v in nonres_ok],
+        "rail_receptance_m_per_n": as_list(np.abs(receptance)),
+        "rail_receptance_rigid_base_m_per_n": as_list(np.abs(rec_rigid)),
+        "rail_impedance_exact_db": as_list(20 * np.log10(np.abs(z_exact))),
+        "rail_impedance_eq_2_18_db": as_list(20 * np.log10(np.abs(z_218))),
+        "rail_impedance_eq_2_18_as_printed_db": as_list(20 * np.log10(np.abs(z_218_printed))),
+        "transmissibility_eq_2_53_db": as_list(20 * np.log10(t_2_53)),
+        "sdof_transmissibility_slab_loss_db": as_list(20 * np.log10(t_sdof)),
+        "radiated_power_per_force_db": as_list(db10(w_rad)),
+    }
+    return {
+        "derived": derived,
+        "spectra": spectra,
+        "slab": {
+            "per_mode_db": [{"mode": MODE_NAMES[i], "index": i, "db": as_list(db10(per_mode[i])),
+                             "share_at_100_hz": float(np.interp(100.0, f, share[i]))} for i in range(n_show)],
+            "rest_modes_db": as_list(db10(np.maximum(per_mode[n_show:].sum(axis=0), 1e-300))),
+            "dispersion": {
+                "kx_per_m": as_list(kx),
+                "coupled_hz": [as_list(disp.coupled[:, j] / (2 * np.pi)) for j in range(min(8, disp.coupled.shape[1]))],
+                "rail_hz": as_list(disp.rail / (2 * np.pi)),
+                "slab_exact_hz": [as_list(disp.slab[:, j] / (2 * np.pi)) for j in range(min(SHOWN_MODES, disp.slab.shape[1]))],
+                "slab_eq_2_4_hz": [as_list(w / (2 * np.pi)) for w in slab_approx],
+                "rail_family_hz": [{"factor": r["factor"], "hz": as_list(np.array(r["omega"]) / (2 * np.pi))} for r in rail_family],
+            },
+            "mode_shapes": {"y_over_l": as_list(y / slab.width), **shape_data},
+            "transmissibility": {"omega_over_omega_os": as_list(ratio), "fig_2_9": fig29,
+                                 "eq_2_53_db": as_list(20 * np.log10(t253)), "fig_2_10": fig210},
+            "bands_5hz": band5,
+            "octave_bands": octs,
+            "third_octave_bands": thirds,
+            "weighted_10_175": weighted,
+            "coincidence_in_range_hz": as_list(in_range),
+        },
+        "checks": [_coincidence_check(f, in_range, coinc_rock)],
+    }
+
+
+def _weighted_and_octaves(f, total, rigid):
+    lo, hi = WEIGHTED_RANGE_HZ
+    weighted = {}
+    if f[0] <= lo and f[-1] >= hi:
+        weighted = {"exact_db": 10 * np.log10(band_weighted(f, total, lo, hi)),
+                    "rigid_db": 10 * np.log10(band_weighted(f, rigid, lo, hi))}
+        weighted["insertion_loss_db"] = weighted["rigid_db"] - weighted["exact_db"]
+    octs = octave_table(f, {"exact": total, "rigid": rigid}, float(f[0]), float(f[-1]), 1)
+    octs["exact_db"] = as_list(db10(octs.pop("exact")))
+    octs["insertion_loss_db"] = as_list(db10(octs.pop("rigid")) - np.array(octs["exact_db"]))
+    return weighted, octs
+
+
+def _compute_slab_metrics(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
+    rail, slab = rail_parameters(sc), slab_parameters(sc)
+    ex = exact_spectra(rail, slab, f)
+    weighted, octs = _weighted_and_octaves(f, ex["total"], ex["rigid"])
+    coinc = slab_exact.coincidence_frequencies(rail, slab, float(f[-1]), n_elements=N_ELEMENTS, mode=0)
+    in_range = [c for c in coinc if f[0] <= c <= f[-1]]
+    p = slab_1975.derived_parameters(rail, slab)
+    return {
+        "derived": {"rail_resonance_hz": p.omega_or / (2 * np.pi), "coincidence_hz": as_list(coinc),
+                    "integrated_force_10_175_hz_db": weighted.get("exact_db"),
+                    "insertion_loss_10_175_hz_db": weighted.get("insertion_loss_db")},
+        "spectra": {"integrated_force_exact_db": as_list(db10(ex["total"])),
+                    "insertion_loss_exact_db": as_list(db10(ex["rigid"]) - db10(ex["total"]))},
+        "slab": {"octave_bands": octs, "weighted_10_175": weighted, "coincidence_in_range_hz": as_list(in_range)},
+        "checks": [_coincidence_check(f, in_range, [])],
+    }
+
+
+def _coincidence_check(f, in_range, coinc_rock) -> dict[str, Any]:
+    f_max = float(f[-1])
+    return {
+        "id": "coincidence",
+        "title": "No rail/slab coincidence in the frequency range (§1.4, §2.6.1)",
+        "value": (float(in_range[0]) if in_range else None), "unit": "Hz",
+        "limit": f"none in {f[0]:g}-{f_max:g} Hz", "passed": not in_range,
+        "reason": (f"coincidence of the rail and the first slab mode at {', '.join(f'{c:.1f}' for c in in_range)} Hz "
+                   "lies inside the frequency range: the slab performance deteriorates there" if in_range else
+                   "the rail and first-slab-mode dispersion curves do not cross in the frequency range"
+                   + (f" (the rocking mode, omitted by the 1975 model, crosses at {coinc_rock[0]:.1f} Hz)" if len(coinc_rock) else "")),
+    }
