@@ -69,6 +69,8 @@ def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str,
         results["spectra"].update(sl["spectra"])
         results["slab"] = sl["slab"]
         results["checks"].extend(sl["checks"])
+        if sl.get("excitation"):
+            results["excitation"] = sl["excitation"]
     st = static_analysis.compute_static(sc, f0)
     if st is not None:
         results["static"] = st

@@ -433,6 +433,33 @@ class FieldData(_Strict):
     train_length: Optional[Length] = None
 
 
+class RoughnessRow(_Strict):
+    wavelength: Length = Field(description="one-third-octave band centre wavelength")
+    level_db: Number = Field(description="combined wheel/rail roughness level, dB re 1 um (band rms)")
+
+
+class Roughness(_Strict):
+    """Combined wheel/rail roughness in one-third-octave wavelength bands (dB re 1 um)."""
+
+    spectrum: Literal["iso3095_limit", "table"] = "iso3095_limit"
+    table: Optional[list[RoughnessRow]] = Field(default=None, min_length=2)
+    offset_db: Number = Field(default=0.0, description="added to every level (e.g. +10 for a corrugated rail)")
+
+    @model_validator(mode="after")
+    def _table(self):
+        if (self.spectrum == "table") != (self.table is not None):
+            raise ValueError("expected a table exactly when spectrum is 'table'")
+        return self
+
+
+class Excitation(_Strict):
+    """Wheel/rail excitation (§2.7): micro-roughness traversed at a speed (eq. 2.40-2.42)."""
+
+    speed: Speed
+    roughness: Roughness = Field(default_factory=Roughness)
+    unsprung_mass_per_wheel: Optional[Mass] = Field(default=None, description="eq. 2.41; omitted: velocity source, eq. 2.42")
+
+
 class FrequencyGrid(_Strict):
     """Frequencies at which spectra are computed."""
 
@@ -478,6 +505,7 @@ class Scenario(_Strict):
     train: Optional[Train] = None
     limits: Limits = Field(default_factory=Limits)
     field: Optional[FieldData] = None
+    excitation: Optional[Excitation] = None
     frequency: FrequencyGrid = Field(default_factory=FrequencyGrid)
     report: ReportOptions = Field(default_factory=ReportOptions)
 

@@ -102,3 +102,46 @@ def test_snapshot_pdf_text(sdof_report, file_regression):
     reader = PdfReader(sdof_report / "report.pdf")
     text = f"pages: {len(reader.pages)}\n" + "\n--- page ---\n".join(p.extract_text() for p in reader.pages)
     file_regression.check(text, extension=".txt")
+
+
+# --------------------------------------------------------------------------- every report type
+
+REPORTS = {
+    "manning1975_case1": ("Full floating-slab model", "Micro-roughness excitation", "Static design checks", "Figure 14"),
+    "manning1975_ties": ("Floating-tie model", "Static design checks", "Train passage frequencies"),
+    "nyc_parsons_1975": ("Field case", "§3.2 support stiffness", "Train passage frequencies"),
+}
+
+
+@pytest.fixture(scope="module", params=sorted(REPORTS))
+def any_report(request, tmp_path_factory):
+    name = request.param
+    return name, _render(ROOT / "scenarios" / f"{name}.yaml", tmp_path_factory.mktemp(name) / "out")
+
+
+def test_report_types_render(any_report):
+    name, out = any_report
+    files = _digest(out)
+    svgs = sorted(p for p in files if p.startswith("figures/"))
+    csvs = sorted(p for p in files if p.startswith("data/"))
+    assert svgs and [p[8:-4] for p in svgs] == [p[5:-4] for p in csvs]  # every figure has its CSV
+    html = (out / "report.html").read_text()
+    assert html.count("<svg") == len(svgs)
+    reader = PdfReader(out / "report.pdf")
+    text = "\n".join(p.extract_text() for p in reader.pages)
+    for needle in REPORTS[name]:
+        assert needle in text, (name, needle)
+    assert "Page 1 of" in text and "Contents" in text
+
+
+def test_slab_report_byte_identical(tmp_path):
+    a = _render(ROOT / "scenarios" / "manning1975_case2.yaml", tmp_path / "a")
+    b = _render(ROOT / "scenarios" / "manning1975_case2.yaml", tmp_path / "b")
+    assert _digest(a) == _digest(b)
+
+
+def test_slab_snapshot_pdf_text(tmp_path, file_regression):
+    out = _render(ROOT / "scenarios" / "manning1975_case1.yaml", tmp_path / "c1")
+    reader = PdfReader(out / "report.pdf")
+    text = f"pages: {len(reader.pages)}\n" + "\n--- page ---\n".join(p.extract_text() for p in reader.pages)
+    file_regression.check(text, extension=".txt")

@@ -105,7 +105,8 @@ def test_file_not_found(tmp_path):
 def test_json_schema_is_complete():
     schema = scn.json_schema()
     assert schema["title"] == "reportgen scenario"
-    props = schema["properties"]
+    design = schema if "properties" in schema else schema["$defs"]["Scenario"]
+    props = design["properties"]
     assert {"schema_version", "name", "title", "track", "frequency", "report"} <= set(props)
     # quantity fields are documented as strings with their SI unit
     text = str(schema)

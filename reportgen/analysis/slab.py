@@ -238,7 +238,13 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
         "sdof_transmissibility_slab_loss_db": as_list(20 * np.log10(t_sdof)),
         "radiated_power_per_force_db": as_list(db10(w_rad)),
     }
+    exc = None
+    if sc.excitation is not None:
+        from reportgen.analysis.excitation import compute_excitation
+
+        exc = compute_excitation(sc, f, z_exact, total, per_mode[0], t_sdof)
     return {
+        "excitation": exc,
         "derived": derived,
         "spectra": spectra,
         "slab": {

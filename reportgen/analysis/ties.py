@@ -99,7 +99,13 @@ def compute_ties(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
         "transmissibility_eq_2_53_db": as_list(20 * np.log10(slab_1975.first_mode_zero_wavenumber_transmissibility(omega, rail, ties))),
     }
     ok = abs(second - 2.0) <= 0.5
+    exc = None
+    if sc.excitation is not None:
+        from reportgen.analysis.excitation import compute_excitation
+
+        exc = compute_excitation(sc, f, 1.0 / (-1j * omega * receptance), total, per_mode[0], t_sdof)
     return {
+        "excitation": exc,
         "derived": derived,
         "spectra": spectra,
         "slab": {

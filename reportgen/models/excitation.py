@@ -24,7 +24,7 @@ Conventions used here (stated because [1] does not):
   spectrum per unit angular wavenumber, [m^2/(rad/m)] = [m^3],
   :math:`\overline{r^2} = \int_0^\infty \Phi_r\,dk`. ([1] calls it "the wavenumber
   spectrum of the relative velocity"; that is dimensionally inconsistent with
-  the :math:`\omega^2` factor of eq. 2.40; see ``docs/errata_parts/excitation_field.md``.)
+  the :math:`\omega^2` factor of eq. 2.40; see ``docs/errata.md``.)
 * :math:`S_q(\omega)` is then one-sided per unit angular frequency
   [N^2/(rad/s)]; the per-hertz density is :math:`S_q(f) = 2\pi S_q(\omega)`
   [N^2/Hz] (:func:`psd_per_hz`). Units check:

@@ -11,7 +11,7 @@ the characteristic lengths :math:`\ell` of the train (Fig. 3.14 of [1]_):
 
 Checked against the values printed in Fig. 3.13 of [1]_ (see the tests): at
 58.8 ft/s, 8.6 / 3.9 / 0.98 Hz; at 63.8 ft/s, 9.35 / 4.25 / 1.06 Hz (the
-last wheel value computes to 9.34 Hz; see ``docs/errata_parts/ties_static.md``).
+last wheel value computes to 9.34 Hz; see ``docs/errata.md``).
 §4 of [1]_ sets the lower limit of 8 Hz on the slab resonance because of these
 frequencies; :func:`flag_near_resonance` says which of them fall close to a
 resonance.

@@ -6,7 +6,7 @@ computes, with its equation number. They are implemented *as published*; where
 the OCR of [1] (or the report itself) is damaged so that the printed form is
 meaningless, the minimal repair is made, and -- where the printed form is still
 evaluable -- the printed form is also provided as ``..._as_printed``. The
-evidence for every repair is in ``docs/errata_parts/slab_1975.md``.
+evidence for every repair is in ``docs/errata.md``.
 
 Conventions (see :mod:`reportgen.models.parameters`): SI floats only; time
 dependence :math:`e^{-j\omega t}`, transform :math:`e^{+jk_x x}`; hysteretic

@@ -23,7 +23,7 @@ bending stiffness per unit length of track, :math:`D_y = EI_{tie}/a` [N m]
 
 Functions named ``eq_2_5x_*`` implement the equations *as printed* (after
 removing OCR damage); the known errata are listed in
-``docs/errata_parts/ties_static.md`` and summarised here:
+``docs/errata.md`` and summarised here:
 
 * the factor :math:`(\kappa_1/64)^{1/4}` of eqs. 2.54, 2.58, 2.59 is
   :math:`(1/2\pi)\int dk/(1+k^4/\kappa_1)`, the integral of the *first* power;

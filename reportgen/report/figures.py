@@ -192,8 +192,11 @@ def sdof_spectrum(results: dict) -> Figure:
 def build_all(results: dict) -> list[Figure]:
     """Every figure the results support, numbered in report order."""
     figs = []
+    models = set(results["models"])
+    if models & {"floating_slab", "floating_ties"}:
+        models.add("any_track")
     for model, builder in BUILDERS:
-        if model in results["models"]:
+        if model in models:
             fig = builder(results)
             if fig is not None:
                 figs.append(fig)
@@ -311,15 +314,6 @@ def passage_figure(results: dict) -> Figure | None:
     return fig
 
 
-#: Figure builders in report order (the order of the report's sections), each
-#: with the model it needs; a builder may return None when its data are absent.
-BUILDERS = [
-    ("sdof", sdof_family),
-    ("sdof", sdof_spectrum),
-    ("sdof", passage_figure),
-    ("field", field_insertion_loss),
-    ("field", field_claim),
-]
 
 
 # --------------------------------------------------------------------------- full floating slab
@@ -636,7 +630,110 @@ def slab_radiated_power(results: dict) -> Figure | None:
                    draw, [Series("frequency_hz", x), Series("radiated_power_per_force_db", s["radiated_power_per_force_db"])])
 
 
-BUILDERS[2:2] = [
+
+
+# --------------------------------------------------------------------------- excitation, ties, static
+
+
+def excitation_roughness(results: dict) -> Figure | None:
+    e = results.get("excitation")
+    if not e:
+        return None
+    s = results["spectra"]
+    x = s["frequency_hz"]
+
+    def draw(f, ax):
+        ax.semilogx(x, e["spectra"]["pi_f_over_phi_db"], color=DESIGN_COLOR, lw=1.8, label="exact, all modes")
+        ax.semilogx(x, e["spectra"]["pi_f1_over_phi_db"], color="#1f618d", lw=1.0, label="exact, mode 1 (translation)")
+        ax.set_xlim(x[0], x[-1])
+        ax.set_xlabel("Frequency [Hz]")
+        ax.set_ylabel("$10\\log_{10}(\\Pi_F/\\Phi_r)$ [dB re 1 N$^2$ s m$^{-5}$]")
+        ax.legend(loc="lower right", fontsize=7)
+
+    return _simple("excitation-pi-over-phi", "Integrated floor-force spectrum per unit roughness (cf. Figs. 2.14, 2.15)",
+                   f"Π_F/Φ_r for the micro-roughness model (eq. 2.40–2.42, {e['model']}), train speed {e['speed_given']}, with the "
+                   "exact coupled rail impedance: the impedance minima at the slab and rail resonances remove the sharp peaks of "
+                   "the flat-force spectrum (§2.7). Φ_r: one-sided displacement roughness spectrum per rad/m.",
+                   draw, [Series("frequency_hz", x), Series("pi_f_over_phi_db", e["spectra"]["pi_f_over_phi_db"]),
+                          Series("pi_f1_over_phi_db", e["spectra"]["pi_f1_over_phi_db"])])
+
+
+def excitation_bands(results: dict) -> Figure | None:
+    e = results.get("excitation")
+    if not e or not e.get("bands"):
+        return None
+    b = e["bands"]
+
+    def draw(f, ax):
+        xs = b["nominal_hz"]
+        ax.semilogx(xs, b["rail_force_db_re_1n"], "-o", ms=3, color="k", label="force on the rail, S_q")
+        ax.semilogx(xs, b["sdof_floor_force_db_re_1n"], "-s", ms=3, color="0.45", label="floor force, SDOF model")
+        ax.semilogx(xs, b["integrated_floor_force_db_re_1n_per_m"], "-^", ms=3, color=DESIGN_COLOR,
+                    label="integrated floor force Π_F, exact [dB re 1 N/m]")
+        ax.set_xlabel("One-third-octave band [Hz]")
+        ax.set_ylabel("Band level [dB re 1 N, or 1 N/m]")
+        ax.legend(loc="lower left", fontsize=7)
+
+    return _simple("excitation-bands", "Absolute force spectra for the roughness and speed of the scenario",
+                   f"One-third-octave band levels for {e['roughness_source']} at {e['speed_given']}: the contact force on the rail "
+                   "(eq. 2.40), the floor force of the SDOF model (T_F² S_q) and the exact integrated floor-force spectrum "
+                   f"(Π_F; pressure² × area, so dB re 1 N/m). Bands only where the roughness data cover k = 2πf/S "
+                   f"({e['covered_hz'][0]:.3g}–{e['covered_hz'][1]:.4g} Hz).",
+                   draw, [Series(k, b[k]) for k in ("nominal_hz", "lower_hz", "upper_hz", "rail_force_db_re_1n",
+                                                     "sdof_floor_force_db_re_1n", "integrated_floor_force_db_re_1n_per_m")])
+
+
+def ties_exact_vs_1975(results: dict) -> Figure | None:
+    if "ties" not in results:
+        return None
+    s = results["spectra"]
+    x = s["frequency_hz"]
+
+    def draw(f, ax):
+        ax.semilogx(x, s["integrated_force_exact_db"], color=DESIGN_COLOR, lw=2.0, label="exact (all cross-modes)")
+        ax.semilogx(x, s["integrated_force_eq_2_58_db"], "--", color="k", lw=1.0, label="eq. 2.58 as published (÷ L²)")
+        ax.semilogx(x, s["integrated_force_eq_2_58_corrected_db"], "-.", color="#1f618d", lw=1.0, label="eq. 2.57 (exact integral)")
+        ax.semilogx(x, s["integrated_force_eq_2_57_with_rocking_db"], ":", color="#117a65", lw=1.2, label="eq. 2.57 + rocking mode")
+        ax.semilogx(x, s["integrated_force_eq_2_59_db"], "-", color="0.6", lw=0.9, label="eq. 2.59 (first mode)")
+        ax.set_xlim(x[0], x[-1])
+        ax.set_ylim(min(s["integrated_force_exact_db"]) - 25, max(s["integrated_force_exact_db"]) + 8)
+        ax.set_xlabel("Frequency [Hz]")
+        ax.set_ylabel("$10\\log_{10}(\\Pi_F/S_q)$ [dB re 1 m$^{-2}$]")
+        ax.legend(loc="lower left", fontsize=6.5)
+
+    keys = ["integrated_force_exact_db", "integrated_force_eq_2_58_db", "integrated_force_eq_2_58_corrected_db",
+            "integrated_force_eq_2_57_with_rocking_db", "integrated_force_eq_2_59_db"]
+    return _simple("ties-exact-vs-1975", "Floating ties: exact model against the 1975 chained results",
+                   "Integrated spectrum of the tunnel-floor force per unit force spectrum for the smeared ties: exact "
+                   "(rail coupled to every cross-mode, no along-track bending), and eq. 2.57–2.59 of §2.10 (rail on a rigid "
+                   "base chained to the tie modes; printed normalisation divided by L² to give m⁻², docs/errata.md).",
+                   draw, [Series("frequency_hz", x)] + [Series(k, s[k]) for k in keys])
+
+
+def static_deflection(results: dict) -> Figure | None:
+    st = results.get("static")
+    if not st or "influence" not in st:
+        return None
+    inf = st["influence"]
+
+    def draw(f, ax):
+        ax.plot(inf["x_m"], [1e3 * st["wheel_load_n"] * v for v in inf["deflection_m_per_n"]], color=DESIGN_COLOR)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_xlabel("Distance from the wheel [m]")
+        ax.set_ylabel("Rail deflection [mm]")
+        ax.invert_yaxis()
+
+    return _simple("static-influence", "Static rail deflection under one wheel",
+                   f"Deflection line of the rail under one static wheel load ({st['wheel_load_n'] / 1e3:.3g} kN): {st['model']}. "
+                   "The train's deflection is the superposition of these lines at every axle.",
+                   draw, [Series("x_m", inf["x_m"]), Series("deflection_m_per_n", inf["deflection_m_per_n"])])
+
+
+#: Figure builders in report order (the order of the report's sections), each with the
+#: model whose presence it needs; a builder may return None when its data are absent.
+BUILDERS = [
+    ("sdof", sdof_family),
+    ("sdof", sdof_spectrum),
     ("floating_slab", slab_rail_dispersion),
     ("floating_slab", slab_dispersion),
     ("floating_slab", slab_coupled_dispersion),
@@ -645,7 +742,14 @@ BUILDERS[2:2] = [
     ("floating_slab", slab_transmissibility),
     ("floating_slab", slab_bands_5hz),
     ("floating_slab", slab_exact_vs_1975),
-    ("floating_slab", slab_per_mode),
-    ("floating_slab", slab_vs_sdof),
+    ("floating_ties", ties_exact_vs_1975),
+    ("any_track", slab_per_mode),
+    ("any_track", slab_vs_sdof),
     ("floating_slab", slab_radiated_power),
+    ("any_track", excitation_roughness),
+    ("any_track", excitation_bands),
+    ("sdof", static_deflection),
+    ("sdof", passage_figure),
+    ("field", field_insertion_loss),
+    ("field", field_claim),
 ]

@@ -104,6 +104,12 @@ def sections_for(results: dict) -> list[dict[str, str]]:
         s.append({"id": "sdof", "title": "Single-degree-of-freedom model", "template": "sections/sdof.html.j2"})
     if "floating_slab" in results["models"]:
         s.append({"id": "slab", "title": "Full floating-slab model", "template": "sections/slab.html.j2"})
+    if "floating_ties" in results["models"]:
+        s.append({"id": "ties", "title": "Floating-tie model", "template": "sections/ties.html.j2"})
+    if results.get("excitation"):
+        s.append({"id": "excitation", "title": "Micro-roughness excitation", "template": "sections/excitation.html.j2"})
+    if results.get("static"):
+        s.append({"id": "static", "title": "Static design checks", "template": "sections/static.html.j2"})
     if "passage" in results:
         s.append({"id": "passage", "title": "Train passage frequencies", "template": "sections/passage.html.j2"})
     if "field" in results["models"]:

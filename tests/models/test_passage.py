@@ -6,7 +6,7 @@ Fig. 3.13A, V = 58.8 ft/s: wheel 8.6 Hz, near truck pair 3.9 Hz, car 0.98 Hz;
 Fig. 3.13C, V = 63.8 ft/s: wheel 9.35 Hz, near truck pair 4.25 Hz, car 1.06 Hz.
 Tolerance: half a unit of the last printed digit, except the 9.35 Hz wheel
 value of Fig. 3.13C, which computes to 63.8/6.8333 = 9.337 Hz (printed value
-off by 0.013 Hz, see docs/errata_parts/ties_static.md).
+off by 0.013 Hz, see docs/errata.md).
 """
 
 import pytest

@@ -94,7 +94,7 @@ def test_large_kx_shapes_approach_eq_2_7(case1):
         rms = np.sqrt(np.mean((p[:, :, j] - ref) ** 2, axis=1))
         # measured: j=2: 0.170 -> 0.042, j=3: 0.231 -> 0.047 (rms, kL = 3 -> 30).
         # (Beyond kL ~ 50 the Poisson free-edge terms (edge-wave character) make
-        # the shapes depart from eq. 2.7 again; see docs/errata_parts/slab_exact.md.)
+        # the shapes depart from eq. 2.7 again; see docs/errata.md.)
         assert rms[1] < 0.05
         assert rms[1] < rms[0] / 3
 

@@ -1,0 +1,37 @@
+"""Floating ties in the exact wavenumber-domain model (kx-independent cross-modes)."""
+
+import numpy as np
+from numpy.testing import assert_allclose
+
+from reportgen.analysis.ties import tie_modes
+from reportgen.models import slab_exact, strip_modes
+from reportgen.models.parameters import SlabParameters
+
+
+def test_translation_only_is_the_rigid_chain(case1):
+    # A tie that only translates (modal bending 0, psi = 1) is a locally reacting mass-spring
+    # under the rail: the closed form of slab_exact.rigid_slab_force_spectrum (derived there
+    # from the residues of 1/|k^4 + A|^2) must be reproduced by the general quadrature.
+    rail, slab = case1
+    modes = slab_exact.KxIndependentModes(slab.width, [0.0], [1.0])
+    f = np.geomspace(2.0, 400.0, 60)
+    num = slab_exact.integrated_force_spectrum(rail, slab, f, modes=modes, rtol=1e-6).total
+    closed = slab_exact.rigid_slab_force_spectrum(rail, slab, f)
+    assert_allclose(num, closed, rtol=1e-4)
+
+
+def test_tie_modes_are_free_free_beam_modes(case1):
+    # Cross-modes of the smeared ties: free-free beam, gamma L = 4.7300, 7.8532 (Blevins Table 8-1)
+    # after two rigid modes; modal bending D_y gamma^4 independent of kx.
+    _, slab = case1
+    ties = SlabParameters(slab.mass_per_area, slab.bending_stiffness, slab.width, 0.15,
+                          slab.support_stiffness, 0.1, slab.rail_position)
+    modes, g4, psi = tie_modes(ties)
+    gl = np.abs(g4[:4]) ** 0.25 * slab.width
+    assert_allclose(gl[:2], 0.0, atol=1e-3)
+    assert_allclose(gl[2:4], [4.7300, 7.8532], rtol=2e-4)
+    b1 = modes.bending(np.array([0.0, 5.0]))
+    assert_allclose(b1[0], b1[1])
+    # translation psi = 1, rocking psi = sqrt(3)(2 y0/L - 1) at kx = 0 (normalised to int psi^2 = L)
+    assert_allclose(psi[0], 1.0, rtol=1e-12)
+    assert_allclose(abs(psi[1]), np.sqrt(3.0) * abs(2 * slab.rail_position / slab.width - 1), rtol=1e-9)
