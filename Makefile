@@ -5,7 +5,7 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
-SCENARIO ?= scenarios/manning1975_case1.yaml
+SCENARIO ?= scenarios/compare_slab_vs_tie.yaml
 OUT    ?= out/$(basename $(notdir $(SCENARIO)))
 
 .PHONY: report test bench clean venv validate

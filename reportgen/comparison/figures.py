@@ -1,0 +1,171 @@
+"""Comparison figures: overlays of the designs' spectra (data from the comparison results only).
+
+Reuses :mod:`reportgen.report.figures` (Figure, Series, render, the rc settings and
+the SVG post-processing) unchanged; only two-panel figures need the small
+``_two_panels`` helper below (the same recipe as ``figures._simple`` with a figsize).
+"""
+
+from __future__ import annotations
+
+import matplotlib.pyplot as plt
+
+from reportgen.report import figures as figmod
+from reportgen.report.figures import Figure, Series
+
+COLORS = ["#7f8c8d", "#c0392b", "#1f618d", "#117a65", "#7d3c98", "#d68910", "#2e4053", "#a04000"]
+STYLES = ["-", "-", "--", "-.", ":", "-", "--", "-."]
+WIDTHS = [3.2, 1.8, 1.5, 1.5, 1.5, 1.2, 1.2, 1.2]
+PI_LABEL = "$10\\log_{10}(\\Pi_F/S_q)$ [dB re 1 m$^{-2}$]"
+
+
+def _style(i: int) -> dict:
+    return {"color": COLORS[i % len(COLORS)], "ls": STYLES[i % len(STYLES)], "lw": WIDTHS[i % len(WIDTHS)]}
+
+
+def _two_panels(fig_id: str, draw, figsize=(6.4, 3.6)) -> str:
+    with plt.rc_context({**figmod._RC, "svg.hashsalt": fig_id}):
+        f, axes = plt.subplots(1, 2, figsize=figsize, layout="constrained", sharey=True)
+        draw(f, axes)
+        return figmod._to_svg(f, fig_id)
+
+
+def _slug(name: str) -> str:
+    return name.replace(",", "_").replace('"', "_")
+
+
+def sdof_overlay(r: dict) -> Figure:
+    ds = r["designs"]
+    fig = Figure(id="cmp-sdof-transmissibility", title="SDOF force transmissibility of every design",
+                 caption="20 log10 T_F of the single-degree-of-freedom model of each design (eq. 2.47/2.49, the design's "
+                         "own damping). Designs with equal mass per area, support stiffness and damping have identical curves "
+                         "(drawn wide to narrow so that coinciding curves stay visible).")
+
+    def draw(f, ax):
+        for i, d in enumerate(ds):
+            s = d["spectra"]
+            ax.semilogx(s["frequency_hz"], s["sdof_transmissibility_db"], label=d["label"], **_style(i))
+        ax.axhline(0.0, color="k", lw=0.6)
+        ax.axvspan(10.0, 175.0, color="#2e86c1", alpha=0.06, lw=0, label="10–175 Hz (§2.11)")
+        ax.set_xlim(ds[0]["spectra"]["frequency_hz"][0], ds[0]["spectra"]["frequency_hz"][-1])
+        ax.set_ylim(-80, 30)
+        ax.set_xlabel("Frequency [Hz]")
+        ax.set_ylabel("20 log10 T_F [dB]")
+        ax.legend(loc="lower left")
+
+    fig.svg = figmod.render(fig.id, draw)
+    fig.columns = []
+    for d in ds:
+        fig.columns += [Series(f"{d['name']}_frequency_hz", d["spectra"]["frequency_hz"]),
+                        Series(f"{d['name']}_sdof_transmissibility_db", d["spectra"]["sdof_transmissibility_db"])]
+    return fig
+
+
+def exact_overlay(r: dict) -> Figure | None:
+    ds = [(i, d) for i, d in enumerate(r["designs"]) if d["spectra"]["integrated_force_exact_db"] is not None]
+    if not ds:
+        return None
+    fig = Figure(id="cmp-exact-pi-f", title="Exact integrated floor-force spectrum of the designs with a rail",
+                 caption="Π_F/S_q of the exact model (all cross-modes, eq. 2.26–2.28) for every design that has a rail; "
+                         "designs without a rail have no exact model and are not shown. Shaded: the 10–175 Hz range of the "
+                         "band-weighted ranking (§2.11).")
+
+    def draw(f, ax):
+        lo = []
+        for i, d in ds:
+            s = d["spectra"]
+            ax.semilogx(s["frequency_hz"], s["integrated_force_exact_db"], label=d["label"], **_style(i))
+            lo.append(min(s["integrated_force_exact_db"]))
+        ax.axvspan(10.0, 175.0, color="#2e86c1", alpha=0.06, lw=0)
+        ax.set_xlim(ds[0][1]["spectra"]["frequency_hz"][0], ds[0][1]["spectra"]["frequency_hz"][-1])
+        ax.set_ylim(max(min(lo) - 5, -90), None)
+        ax.set_xlabel("Frequency [Hz]")
+        ax.set_ylabel(PI_LABEL)
+        ax.legend(loc="lower left")
+
+    fig.svg = figmod.render(fig.id, draw)
+    fig.columns = []
+    for _, d in ds:
+        fig.columns += [Series(f"{d['name']}_frequency_hz", d["spectra"]["frequency_hz"]),
+                        Series(f"{d['name']}_integrated_force_exact_db", d["spectra"]["integrated_force_exact_db"])]
+    return fig
+
+
+def per_mode_overlay(r: dict) -> Figure | None:
+    ds = [(i, d) for i, d in enumerate(r["designs"]) if d["spectra"]["per_mode_db"]]
+    if not ds:
+        return None
+    roles = ["translation", "rocking"]
+    fig = Figure(id="cmp-per-mode", title="Translation and rocking contributions of each design",
+                 caption="Π_Fn/S_q of the first two cross-modes of the exact model (eq. 2.27): the translation mode (left; "
+                         "the 1975 n = 1) and the rocking mode driven by the off-centre rail (right; not in the 1975 mode set).")
+
+    def draw(f, axes):
+        lows = []
+        for ax, role in zip(axes, roles):
+            for i, d in ds:
+                for m in d["spectra"]["per_mode_db"]:
+                    if m["role"] == role:
+                        ax.semilogx(d["spectra"]["frequency_hz"], m["db"], label=d["label"], **_style(i))
+                        lows.append(max(m["db"]))
+            ax.set_title(role, fontsize=8.5)
+            ax.set_xlabel("Frequency [Hz]")
+            ax.set_xlim(ds[0][1]["spectra"]["frequency_hz"][0], ds[0][1]["spectra"]["frequency_hz"][-1])
+        axes[0].set_ylabel("$10\\log_{10}(\\Pi_{F_n}/S_q)$ [dB re 1 m$^{-2}$]")
+        axes[0].set_ylim(max(lows) - 70, max(lows) + 5)
+        axes[0].legend(loc="lower left", fontsize=6.5)
+
+    fig.svg = _two_panels(fig.id, draw)
+    fig.columns = []
+    for _, d in ds:
+        fig.columns.append(Series(f"{d['name']}_frequency_hz", d["spectra"]["frequency_hz"]))
+        for m in d["spectra"]["per_mode_db"]:
+            fig.columns.append(Series(f"{d['name']}_{m['role']}_mode_{m['index']}_db", m["db"]))
+    return fig
+
+
+def insertion_loss_figure(r: dict) -> Figure:
+    il = r["insertion_loss"]
+    bands = il["bands_nominal_hz"]
+    idx = {d["name"]: i for i, d in enumerate(r["designs"])}
+    fig = Figure(id="cmp-insertion-loss", title="Octave-band insertion loss: SDOF model against the exact model",
+                 caption=("Left: insertion loss re rigid mounting of each design, SDOF −20 log10 T_F (dashed, open markers) "
+                          "and exact 10 log10(Π_F,rigid/Π_F) (solid, filled). Right: insertion loss of each design re "
+                          f"{il['reference_label']}, IL = L_ref − L_design of the same metric (SDOF dashed, exact solid). "
+                          "Where a dashed line lies above its solid line the SDOF model overestimates the benefit. SDOF curves of designs "
+                          "with the same mass per area, support stiffness and damping coincide (the last one drawn is visible)."))
+
+    def draw(f, axes):
+        for ax, rows in zip(axes, (il["re_rigid"], il["re_reference"])):
+            for row in rows:
+                st = _style(idx[row["name"]])
+                c = st["color"]
+                ax.semilogx(bands, [v if v is not None else float("nan") for v in row["sdof_db"]], "--o", color=c,
+                            mfc="white", ms=4, lw=1.0, label=f"{row['label']} SDOF")
+                if row["exact_db"] is not None:
+                    ax.semilogx(bands, [v if v is not None else float("nan") for v in row["exact_db"]], "-o", color=c,
+                                ms=4, lw=1.5, label=f"{row['label']} exact")
+            ax.axhline(0.0, color="k", lw=0.6)
+            ax.set_xticks(bands, [f"{b:g}" for b in bands])
+            ax.minorticks_off()
+            ax.set_xlim(bands[0] / 1.3, bands[-1] * 1.3)
+            ax.set_xlabel("Octave band [Hz]")
+        axes[0].set_title("re rigid mounting", fontsize=8.5)
+        axes[1].set_title(f"re {il['reference_label']}", fontsize=8.5)
+        axes[0].set_ylabel("Insertion loss [dB]")
+        f.legend(*axes[0].get_legend_handles_labels(), loc="outside lower center", ncols=4, fontsize=6.5)
+
+    fig.svg = _two_panels(fig.id, draw, figsize=(6.4, 4.3))
+    fig.columns = [Series("band_nominal_hz", bands)]
+    for tag, rows in (("re_rigid", il["re_rigid"]), ("re_reference", il["re_reference"])):
+        for row in rows:
+            fig.columns.append(Series(f"{tag}_{row['name']}_sdof_db", row["sdof_db"]))
+            if row["exact_db"] is not None:
+                fig.columns.append(Series(f"{tag}_{row['name']}_exact_db", row["exact_db"]))
+    return fig
+
+
+def build_all(r: dict) -> list[Figure]:
+    figs = [f for f in (sdof_overlay(r), exact_overlay(r), per_mode_overlay(r), insertion_loss_figure(r)) if f is not None]
+    for i, f in enumerate(figs, start=1):
+        f.number = i
+    return figs

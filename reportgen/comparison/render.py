@@ -1,0 +1,134 @@
+"""Comparison results -> HTML + PDF + data, written atomically (like a design report).
+
+Reuses :mod:`reportgen.report.render` unchanged (``_env``, ``_font_css``,
+``render_pdf``, ``atomic_directory``, ``results_json``, ``report_date``,
+``TEMPLATE_DIR``); only the template and the section list are the comparison's own.
+
+Output::
+
+    OUT/report.html, OUT/report.pdf, OUT/results.json
+    OUT/figures/*.svg, OUT/data/*.csv (every figure and its data)
+    OUT/data/summary.csv (the summary table), OUT/data/insertion_loss.csv
+    OUT/scenario.yaml (the comparison as read) and OUT/designs/NAME.yaml (each design as read)
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from reportgen.comparison import figures as cfig
+from reportgen.report import render as base
+from reportgen.report.figures import _fmt, _csv_name
+
+SECTIONS = [
+    ("summary", "Conclusion and ranking"),
+    ("designs", "Designs compared"),
+    ("table", "Summary table"),
+    ("spectra", "Spectra of the designs"),
+    ("insertion-loss", "Insertion loss: SDOF against the exact model"),
+    ("checks", "Design checks"),
+    ("provenance", "Provenance"),
+]
+
+
+def sections() -> list[dict[str, str]]:
+    return [{"id": i, "title": t, "number": str(n)} for n, (i, t) in enumerate(SECTIONS, start=1)]
+
+
+def summary_rows(r: dict) -> list[dict[str, Any]]:
+    """Rows of the summary table (label, unit, source, one value per design): presentation
+    of the computed results only, shared by the HTML table and data/summary.csv."""
+    ds = r["designs"]
+    s = [d["summary"] for d in ds]
+    rows = [
+        ("resonance_hz", "Rigid-body resonance f_os", "Hz", "eq. 2.5b", [x["resonance_hz"] for x in s], "hz"),
+        ("sdof_peak_db", "Peak SDOF amplification 20 log T_F", "dB", "eq. 2.47/2.49", [x["sdof_peak_transmissibility_db"] for x in s], "db"),
+    ]
+    for j, b in enumerate(s[0]["bands_nominal_hz"]):
+        rows.append((f"sdof_t_{b:g}_db", f"SDOF 20 log T_F, {b:g} Hz octave", "dB", "eq. 2.47/2.49",
+                     [x["sdof_transmissibility_octave_db"][j] for x in s], "db"))
+    for j, b in enumerate(s[0]["bands_nominal_hz"]):
+        rows.append((f"pi_f_{b:g}_db", f"Exact 10 log Π_F/S_q, {b:g} Hz octave", "dB re 1 m⁻²", "eq. 2.26–2.28",
+                     [None if x["integrated_force_exact_octave_db"] is None else x["integrated_force_exact_octave_db"][j] for x in s], "db"))
+    rows += [
+        ("pi_f_10_175_db", "Exact 10 log Π_F/S_q, band-weighted 10–175 Hz", "dB re 1 m⁻²", "§2.11", [x["integrated_force_10_175_db"] for x in s], "db"),
+        ("sdof_t_10_175_db", "SDOF 10 log T_F², band-weighted 10–175 Hz", "dB", "eq. 2.47/2.49", [x["sdof_transmissibility_10_175_db"] for x in s], "db"),
+        ("il_exact_10_175_db", "Exact insertion loss re rigid mounting, 10–175 Hz", "dB", "§2.11", [x["insertion_loss_exact_10_175_db"] for x in s], "db"),
+        ("rail_deflection_mm", "Maximum static rail deflection", "mm", "§4",
+         [None if x["max_rail_deflection_m"] is None else 1000.0 * x["max_rail_deflection_m"] for x in s], "num"),
+        ("rail_stress_mpa", "Maximum rail bending stress", "MPa", "§4",
+         [None if x["max_rail_stress_pa"] is None else 1e-6 * x["max_rail_stress_pa"] for x in s], "num"),
+        ("mass_per_length_kg_per_m", "Mass per unit length of slab or ties", "kg/m", "ρ_s L", [x["mass_per_length_kg_per_m"] for x in s], "num"),
+    ]
+    out = [{"key": k, "label": lab, "unit": u, "source": src, "values": v, "fmt": fmt} for k, lab, u, src, v, fmt in rows]
+    out.append({"key": "coincidence_hz", "label": "Rail/slab coincidence in range", "unit": "Hz", "source": "§2.6.1",
+                "values": [(", ".join(f"{c:.1f}" for c in x["coincidence_in_range_hz"]) or "none") if x["coincidence_modelled"]
+                           else "not modelled" for x in s], "fmt": "text"})
+    out.append({"key": "checks", "label": "Design checks passed", "unit": "", "source": "§4",
+                "values": [f"{x['checks_passed']} of {x['checks_total']}" for x in s], "fmt": "text"})
+    out.append({"key": "failed_checks", "label": "Checks failed", "unit": "", "source": "",
+                "values": [", ".join(c.replace("_", " ") for c in d["metrics"]["failed_checks"]) or "none" for d in ds], "fmt": "text"})
+    return out
+
+
+def _csv(header: list[str], rows: list[list]) -> str:
+    def cell(v):
+        if isinstance(v, str):
+            return _csv_name(v)
+        return _fmt(v)
+    return "\n".join([",".join(_csv_name(h) for h in header)] + [",".join(cell(v) for v in row) for row in rows]) + "\n"
+
+
+def summary_csv(r: dict) -> str:
+    rows = summary_rows(r)
+    header = ["quantity", "unit"] + [d["name"] for d in r["designs"]]
+    return _csv(header, [[row["key"], row["unit"]] + list(row["values"]) for row in rows])
+
+
+def insertion_loss_csv(r: dict) -> str:
+    il = r["insertion_loss"]
+    header = ["table", "design", "model"] + [f"{b:g}_hz_db" for b in il["bands_nominal_hz"]] + ["10_175_hz_db"]
+    rows = []
+    for tag, table in (("re_rigid", il["re_rigid"]), (f"re_{il['reference']}", il["re_reference"])):
+        for row in table:
+            rows.append([tag, row["name"], "sdof"] + list(row["sdof_db"]) + [row["sdof_10_175_db"]])
+            if row["exact_db"] is not None:
+                rows.append([tag, row["name"], "exact"] + list(row["exact_db"]) + [row["exact_10_175_db"]])
+                rows.append([tag, row["name"], "sdof_minus_exact"] + list(row["sdof_minus_exact_db"]) + [row["sdof_minus_exact_10_175_db"]])
+    return _csv(header, rows)
+
+
+def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
+    env = base._env()
+    css = (base.TEMPLATE_DIR / "report.css").read_text(encoding="utf-8")
+    if for_pdf:
+        css = base._font_css() + "\n" + css + "\n" + (base.TEMPLATE_DIR / "print.css").read_text(encoding="utf-8")
+        css = css.replace("__PAPER__", "A4" if cmp.report.paper == "A4" else "letter")
+    css += "\n" + (base.TEMPLATE_DIR / "comparison" / "comparison.css").read_text(encoding="utf-8")
+    return env.get_template("comparison/report.html.j2").render(
+        sc=cmp, r=r, figures={f.id: f for f in figs}, figure_list=figs, sections=sections(),
+        rows=summary_rows(r), css=css, for_pdf=for_pdf, date=base.report_date(cmp), scenario_text=scenario_text,
+    )
+
+
+def render_comparison(cmp, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
+    """Render every output of the comparison into ``out`` atomically. Returns a summary."""
+    figs = cfig.build_all(results)
+    html = render_html(cmp, results, figs, scenario_text, for_pdf=False)
+    pdf = base.render_pdf(render_html(cmp, results, figs, scenario_text, for_pdf=True))
+    with base.atomic_directory(out) as tmp:
+        for sub in ("figures", "data", "designs"):
+            (tmp / sub).mkdir()
+        for f in figs:
+            (tmp / "figures" / f"{f.id}.svg").write_text(f.svg, encoding="utf-8", newline="\n")
+            (tmp / "data" / f"{f.id}.csv").write_text(f.csv(), encoding="utf-8", newline="\n")
+        (tmp / "data" / "summary.csv").write_text(summary_csv(results), encoding="utf-8", newline="\n")
+        (tmp / "data" / "insertion_loss.csv").write_text(insertion_loss_csv(results), encoding="utf-8", newline="\n")
+        for d in cmp.loaded:
+            (tmp / "designs" / f"{d.scenario.name}.yaml").write_bytes(d.text.encode("utf-8"))
+        (tmp / "report.html").write_text(html, encoding="utf-8", newline="\n")
+        (tmp / "report.pdf").write_bytes(pdf)
+        (tmp / "results.json").write_text(base.results_json(results), encoding="utf-8", newline="\n")
+        (tmp / "scenario.yaml").write_bytes(scenario_text.encode("utf-8"))
+    return {"out": str(out), "figures": len(figs)}

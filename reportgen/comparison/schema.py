@@ -1,0 +1,130 @@
+"""The comparison scenario (``kind: comparison``): several design scenarios, shared settings.
+
+A comparison file lists design scenario files (paths relative to the comparison
+file) and may override the frequency grid of every design (``frequency:``) and
+name the ``reference:`` design for insertion-loss differences. ``after_load``
+loads every design with :func:`reportgen.scenario.load` (its errors propagate as
+they are, naming the design file) and checks that the design names are unique.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Annotated, Any, Literal, Optional
+
+from pydantic import BaseModel, BeforeValidator, Field, PrivateAttr
+
+from reportgen import scenario as scn
+from reportgen.scenario import FrequencyGrid, ReportOptions, ScenarioError, _Strict
+
+NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,79}$"
+
+
+class DesignRef(_Strict):
+    """One design of the comparison: its scenario file and an optional short label."""
+
+    file: str = Field(min_length=1, description="design scenario file, relative to the comparison file")
+    label: str = Field(default="", max_length=60, description="short label for tables and legends; default the design's name")
+
+
+def _ref(v: Any) -> Any:
+    return {"file": v} if isinstance(v, str) else v
+
+
+class LoadedDesign(BaseModel):
+    """A design resolved by ``after_load`` (not part of the file's schema)."""
+
+    model_config = {"arbitrary_types_allowed": True, "frozen": True}
+    index: int
+    file: str  # as written in the comparison file
+    path: str  # as opened (relative to the working directory when possible)
+    label: str
+    scenario: Any
+    text: str
+
+
+class Comparison(scn._Strict):
+    """A comparison of design scenarios (``kind: comparison``)."""
+
+    schema_version: Literal[1] = Field(description="scenario schema version; this program reads 1")
+    kind: Literal["comparison"]
+    name: str = Field(pattern=NAME_PATTERN, description="short identifier (file-name safe)")
+    title: str = Field(min_length=1, max_length=200)
+    description: str = ""
+    designs: list[Annotated[DesignRef, BeforeValidator(_ref)]] = Field(
+        min_length=2, max_length=8,
+        description="design scenario files (a path, or a mapping with file and label), relative to this file")
+    reference: Optional[str] = Field(
+        default=None, description="name of the design that insertion-loss differences refer to; default the first design")
+    frequency: Optional[FrequencyGrid] = Field(
+        default=None, description="frequency grid for every design (overrides each design's own frequency block)")
+    report: ReportOptions = Field(default_factory=ReportOptions)
+
+    _loaded: list = PrivateAttr(default_factory=list)
+
+    @property
+    def loaded(self) -> list[LoadedDesign]:
+        return self._loaded
+
+    @property
+    def reference_name(self) -> str:
+        return self.reference if self.reference is not None else self._loaded[0].scenario.name
+
+
+def _display_path(file: str, base_dir: Path, entry: str) -> str:
+    """The design's path as the user would type it: relative to the comparison file's
+    directory as given on the command line, when that is where it is resolved."""
+    target = base_dir / entry
+    if file and not file.startswith("<"):
+        given_dir = Path(file).parent
+        if given_dir.resolve() == base_dir.resolve():
+            return os.path.normpath(str(given_dir / entry))
+    return os.path.normpath(str(target))
+
+
+def after_load(model: Comparison, base_dir: Path, located, file: str) -> None:
+    """Load every design; located errors at ``designs[i]`` for missing files, wrong kinds
+    and duplicate names, and at ``reference`` for an unknown reference."""
+    loaded: list[LoadedDesign] = []
+    seen: dict[str, int] = {}
+    for i, ref in enumerate(model.designs):
+        where = ("designs", i, "file") if ("designs", i, "file") in located.value else ("designs", i)
+        line, col = located.lookup(where)
+        path_txt = ".".join(map(str, where))
+        path = _display_path(file, base_dir, ref.file)
+        p = Path(path)
+        if not p.exists():
+            raise ScenarioError(file, line, col, path_txt,
+                                f"design scenario file not found: {ref.file!r} (paths are relative to the comparison file)")
+        if not p.is_file():
+            raise ScenarioError(file, line, col, path_txt, f"expected a design scenario file, got a directory {ref.file!r}")
+        # a referenced comparison would recurse; look at its kind before loading it
+        try:
+            data, _ = scn.parse_yaml(p.read_bytes().decode("utf-8"), path)
+            kind = data.get("kind", "design")
+        except (ScenarioError, UnicodeDecodeError, OSError):
+            kind = "design"  # let load() report the problem, naming the design file
+        if kind != "design":
+            raise ScenarioError(file, line, col, path_txt, f"expected a design scenario (kind: design), got kind {kind!r} in {ref.file!r}")
+        sc, text = scn.load(path)
+        if sc.name in seen:
+            raise ScenarioError(file, line, col, path_txt,
+                                f"duplicate design name {sc.name!r} (also designs[{seen[sc.name]}]); design names must be unique")
+        seen[sc.name] = i
+        loaded.append(LoadedDesign(index=i, file=ref.file, path=path, label=ref.label or sc.name, scenario=sc, text=text))
+    labels = [d.label for d in loaded]
+    for i, lab in enumerate(labels):
+        if labels.index(lab) != i:
+            line, col = located.lookup(("designs", i, "label"))
+            raise ScenarioError(file, line, col, f"designs.{i}.label", f"duplicate label {lab!r}; labels must be unique")
+    if model.reference is not None and model.reference not in seen:
+        line, col = located.lookup(("reference",))
+        names = ", ".join(repr(n) for n in seen)
+        raise ScenarioError(file, line, col, "reference", f"expected the name of one of the designs ({names}), got {model.reference!r}")
+    if model.frequency is not None and not (model.frequency.min.si <= 10.0 and model.frequency.max.si >= 175.0):
+        line, col = located.lookup(("frequency",))
+        raise ScenarioError(file, line, col, "frequency",
+                            "expected a grid covering 10-175 Hz (the band-weighted comparison of §2.11), "
+                            f"got {model.frequency.min.given} to {model.frequency.max.given}")
+    model._loaded = loaded
