@@ -13,7 +13,12 @@ import signal
 import sys
 from pathlib import Path
 
-from reportgen import __version__
+# Small dense eigenproblems are slower, not faster, with several BLAS threads on a
+# shared 2-core machine, and one thread keeps every reduction in the same order.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
+
+from reportgen import __version__  # noqa: E402
 
 EXIT_BAD_INPUT = 2
 
@@ -29,9 +34,11 @@ def _parser() -> argparse.ArgumentParser:
     r = sub.add_parser("report", help="compute and render HTML + PDF + data into OUTDIR")
     r.add_argument("scenario")
     r.add_argument("-o", "--out", required=True, help="output directory (replaced atomically)")
+    r.add_argument("--scheduler", help="run a sweep on this Dask scheduler (e.g. tcp://host:8786); default: local process pool")
     c = sub.add_parser("compute", help="run the calculation only and write results.json")
     c.add_argument("scenario")
     c.add_argument("-o", "--out", required=True, help="results JSON file ('-' for stdout)")
+    c.add_argument("--scheduler", help="run a sweep on this Dask scheduler; default: local process pool")
     v = sub.add_parser("validate", help="check scenario files; print one line per file")
     v.add_argument("scenarios", nargs="+")
     sub.add_parser("schema", help="print the scenario JSON Schema")
@@ -58,6 +65,8 @@ def _run(args) -> int:
     from reportgen import kinds
     from reportgen.report.render import atomic_write_text, results_json
 
+    if getattr(args, "scheduler", None):
+        os.environ["REPORTGEN_SCHEDULER"] = args.scheduler
     sc, text = scn.load(args.scenario)
     kind = kinds.KINDS[sc.kind]
     results = kind.compute(sc, text)

@@ -59,6 +59,18 @@ def octave_table(f: np.ndarray, spectra: dict[str, np.ndarray], fmin: float, fma
     return out
 
 
+def mode_contributions(f: np.ndarray, per_mode: np.ndarray, total: np.ndarray) -> dict[str, Any]:
+    """Per-mode Pi_Fn/S_q levels of the first SHOWN_MODES strip modes, their share of the total
+    at 100 Hz, and the sum of all higher modes (dB re 1 m^-2)."""
+    n_show = min(SHOWN_MODES, per_mode.shape[0])
+    share = per_mode[:n_show] / total
+    return {
+        "per_mode_db": [{"mode": MODE_NAMES[i], "index": i, "db": as_list(db10(per_mode[i])),
+                         "share_at_100_hz": float(np.interp(100.0, f, share[i]))} for i in range(n_show)],
+        "rest_modes_db": as_list(db10(np.maximum(per_mode[n_show:].sum(axis=0), 1e-300))),
+    }
+
+
 def exact_spectra(rail: RailParameters, slab: SlabParameters, f: np.ndarray, modes=None) -> dict[str, np.ndarray]:
     """Exact Pi_F/S_q (total, per mode) and the rigid-mounting reference on the grid ``f`` [m^-2]."""
     res = slab_exact.integrated_force_spectrum(rail, slab, f, n_elements=N_ELEMENTS, modes=modes)
@@ -81,10 +93,10 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
     m0 = sm.solve(0.0)
     psi0 = m0.psi_y0[0]
 
-    # --- exact model, once, on the scenario grid united with a 1.25 Hz grid above 100 Hz
-    # (the 5 Hz bands of Figs. 2.12/2.13 need it where the log grid is coarser than 5 Hz)
+    # --- exact model, once, on the scenario grid united with a 2.5 Hz grid above 100 Hz
+    # (the 5 Hz bands of Figs. 2.12/2.13 need two points per band where the log grid is coarser)
     fb_max = min(f_max, 500.0)
-    f_lin = np.arange(100.0, fb_max + 1e-9, 1.25)
+    f_lin = np.arange(100.0, fb_max + 1e-9, 2.5)
     fu = np.union1d(f, f_lin[(f_lin > f[0]) & (f_lin < f_max)])
     ex = exact_spectra(rail, slab, fu)
     on_f = np.searchsorted(fu, f)
@@ -193,7 +205,6 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
     thirds["exact_db"] = as_list(db10(thirds.pop("exact")))
 
     n_show = min(SHOWN_MODES, per_mode.shape[0])
-    share = per_mode[:n_show] / total
     derived = {
         "rail_resonance_hz": p.omega_or / (2 * np.pi),
         "kappa1_per_m4": p.kappa1,
@@ -248,9 +259,7 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
         "derived": derived,
         "spectra": spectra,
         "slab": {
-            "per_mode_db": [{"mode": MODE_NAMES[i], "index": i, "db": as_list(db10(per_mode[i])),
-                             "share_at_100_hz": float(np.interp(100.0, f, share[i]))} for i in range(n_show)],
-            "rest_modes_db": as_list(db10(np.maximum(per_mode[n_show:].sum(axis=0), 1e-300))),
+            **mode_contributions(f, per_mode, total),
             "dispersion": {
                 "kx_per_m": as_list(kx),
                 "coupled_hz": [as_list(disp.coupled[:, j] / (2 * np.pi)) for j in range(min(8, disp.coupled.shape[1]))],

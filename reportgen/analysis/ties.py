@@ -11,7 +11,7 @@ import numpy as np
 from reportgen.analysis.common import as_list
 from reportgen.analysis.params import rail_parameters, tie_parameters
 from reportgen.analysis.slab import (
-    MODE_NAMES, SHOWN_MODES, N_ELEMENTS, WEIGHTED_RANGE_HZ, band_weighted, db10, octave_table,
+    SHOWN_MODES, N_ELEMENTS, WEIGHTED_RANGE_HZ, band_weighted, db10, mode_contributions, octave_table,
 )
 from reportgen.models import rail as rail_model, slab_1975, slab_exact, strip_modes, ties_1975
 from reportgen.models.sdof import transmissibility_solid
@@ -65,7 +65,6 @@ def compute_ties(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
     octs["exact_db"] = as_list(db10(octs.pop("exact")))
     octs["insertion_loss_db"] = as_list(db10(octs.pop("rigid")) - np.array(octs["exact_db"]))
     n_show = min(SHOWN_MODES, per_mode.shape[0])
-    share = per_mode[:n_show] / total
     t = sc.track.ties
     derived = {
         "rail_resonance_hz": float(rail_model.natural_frequency(rail)) / (2 * np.pi),
@@ -109,9 +108,7 @@ def compute_ties(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
         "derived": derived,
         "spectra": spectra,
         "slab": {
-            "per_mode_db": [{"mode": MODE_NAMES[i], "index": i, "db": as_list(db10(per_mode[i])),
-                             "share_at_100_hz": float(np.interp(100.0, f, share[i]))} for i in range(n_show)],
-            "rest_modes_db": as_list(db10(np.maximum(per_mode[n_show:].sum(axis=0), 1e-300))),
+            **mode_contributions(f, per_mode, total),
             "octave_bands": octs,
             "weighted_10_175": weighted,
         },

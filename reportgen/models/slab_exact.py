@@ -72,6 +72,7 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.interpolate import CubicSpline
@@ -225,16 +226,11 @@ class StripModalTable:
         self.width = float(slab.width)
         self.strip = StripModes(slab, n_elements=n_elements)
         self.n_modes = self.strip.n_modes
-        c = 1.0 / self.width
-        u = np.linspace(0.0, np.arcsinh(k_max / c), n_table)
-        self.k_table = c * np.sinh(u)
-        self.k_table[-1] = k_max
         self.k_max = float(k_max)
-        ms = self.strip.solve(self.k_table)
-        self.gamma4_table = ms.gamma4
-        self.psi_table = ms.psi_y0
-        data = np.concatenate([ms.gamma4, ms.psi_y0], axis=1)
-        self._spline = CubicSpline(self.k_table, data, axis=0, bc_type=((1, np.zeros(data.shape[1])), "not-a-knot"))
+        # The table depends only on the strip geometry (width, Poisson ratio, rail
+        # position), the discretisation and the k_x grid: cached (see _strip_table).
+        self.k_table, self.gamma4_table, self.psi_table, self._spline = _strip_table(
+            self.width, float(slab.poisson_ratio), float(slab.rail_position), int(n_elements), float(k_max), int(n_table))
 
     def _eval(self, kx):
         k = np.abs(np.asarray(kx, dtype=float))
@@ -254,6 +250,40 @@ class StripModalTable:
         """Both of the above in one spline evaluation."""
         k, g4, p = self._eval(kx)
         return self.slab.bending_stiffness * (g4 + k[..., None] ** 4), p
+
+
+@lru_cache(maxsize=16)
+def _strip_table(width, poisson_ratio, rail_position, n_elements, k_max, n_table):
+    """Strip cross-modes on the sinh-graded table grid and their spline (read-only, cached).
+
+    Keyed by exactly the inputs the mode shapes depend on, so a cached table is
+    bit-for-bit the table that would be computed (sweeps over support stiffness,
+    damping, masses or D reuse it)."""
+    geometry = SlabParameters(1.0, 1.0, width, poisson_ratio, 1.0, 0.0, rail_position)
+    strip = StripModes(geometry, n_elements=n_elements)
+    c = 1.0 / width
+    u = np.linspace(0.0, np.arcsinh(k_max / c), n_table)
+    k_table = c * np.sinh(u)
+    k_table[-1] = k_max
+    ms = strip.solve(k_table)
+    data = np.concatenate([ms.gamma4, ms.psi_y0], axis=1)
+    spline = CubicSpline(k_table, data, axis=0, bc_type=((1, np.zeros(data.shape[1])), "not-a-knot"))
+    gamma4, psi = ms.gamma4, ms.psi_y0
+    for a in (k_table, gamma4, psi):
+        a.flags.writeable = False
+    return k_table, gamma4, psi, spline
+
+
+@lru_cache(maxsize=16)
+def _coincidence_grid(width, poisson_ratio, rail_position, n_elements, k_end):
+    """k grid of the coincidence search with lambda_j(k) and psi_j(y0; k) (read-only, cached)."""
+    geometry = SlabParameters(1.0, 1.0, width, poisson_ratio, 1.0, 0.0, rail_position)
+    kg = np.linspace(1e-6 * k_end, k_end, 2000)
+    ms = StripModes(geometry, n_elements=n_elements).solve(kg)
+    kx, lam, psi = ms.kx, ms.lam, ms.psi_y0
+    for a in (kx, lam, psi):
+        a.flags.writeable = False
+    return kx, lam, psi
 
 
 class KxIndependentModes:
@@ -662,8 +692,11 @@ def coincidence_frequencies(
         wr = (rail.bending_stiffness * ms.kx**4 + rail.fastener_stiffness) / rail.mass_per_length
         return wr - w1, wr
 
-    kg = np.linspace(1e-6 * k_end, k_end, 2000)
-    d, _ = diff(kg)
+    kg, lam_g, psi_g = _coincidence_grid(float(slab.width), float(slab.poisson_ratio), float(slab.rail_position),
+                                         int(n_elements), float(k_end))
+    w1_g = (slab.bending_stiffness * lam_g[:, mode] + slab.support_stiffness
+            + rail.fastener_stiffness * psi_g[:, mode] ** 2 / L) / slab.mass_per_area
+    d = (rail.bending_stiffness * kg**4 + rail.fastener_stiffness) / rail.mass_per_length - w1_g
     out = []
     for i in np.nonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]:
         kc = brentq(lambda k: diff(k)[0][0], kg[i], kg[i + 1], xtol=1e-14, rtol=1e-13)

@@ -17,6 +17,7 @@ and SOURCE_DATE_EPOCH for any date shown.
 
 from __future__ import annotations
 
+import base64
 import contextlib
 import datetime as _dt
 import json
@@ -75,6 +76,7 @@ def _env() -> jinja2.Environment:
     env.filters["hz"] = formatting.hz
     env.filters["sci"] = formatting.sci
     env.filters["passfail"] = formatting.passfail
+    env.filters["b64"] = lambda text: base64.b64encode(text.encode("utf-8")).decode("ascii")
     return env
 
 

@@ -1,0 +1,551 @@
+"""Sweep engine: the plan (base + variants by field path), evaluation of one design,
+and the whole sweep (grid, one-at-a-time sensitivity, Monte Carlo, optimiser).
+
+Every variant is the base scenario's plain YAML data with quantities replaced
+*as text with their SI unit* (``"8.0 Hz"``; ``repr`` round-trips the float) and
+re-validated by the normal :class:`reportgen.scenario.Scenario` model, so a
+variant is checked exactly like user input. Results contain only data that is
+independent of how (and on how many workers) the designs were computed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import functools
+import itertools
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional
+
+import numpy as np
+
+from reportgen import units
+from reportgen.analysis.metrics import METRICS
+from reportgen.scenario import Q, Scenario, ScenarioError, parse_yaml, sha256_text, validate
+
+#: metric names collected for every design, whatever the sweep lists (cheap; all come from one compute)
+ALL_METRICS = [m for m in METRICS]
+#: spectra collected per design, on the sweep's own grid
+SPECTRA = ("integrated_force_exact_db", "insertion_loss_exact_db", "sdof_insertion_loss_db")
+#: design checks the optimiser can constrain, and the units of their margins
+CONSTRAINT_UNITS = {"resonance_range": "Hz", "rail_deflection": "m", "coincidence": "-", "rail_stress": "Pa",
+                    "passage_near_resonance": "-"}
+_KIND_BY_UNIT = {k.si_unit: k for k in units.KINDS.values()}
+PENALTY = 1.0e3
+
+
+# --------------------------------------------------------------------------- paths
+
+
+def split_path(path: str) -> list:
+    return [int(t) if t.isdigit() else t for t in path.split(".")]
+
+
+def model_value(model, path: str):
+    """The validated value at a dotted path, or raise KeyError(reason)."""
+    obj = model
+    for tok in split_path(path):
+        if isinstance(tok, int):
+            if not isinstance(obj, list) or tok >= len(obj):
+                raise KeyError(f"no item {tok} here")
+            obj = obj[tok]
+        else:
+            if not hasattr(type(obj), "model_fields") or tok not in type(obj).model_fields:
+                raise KeyError(f"no field {tok!r} here")
+            obj = getattr(obj, tok)
+        if obj is None:
+            raise KeyError("the base scenario does not give this field")
+    return obj
+
+
+def set_path(data: dict, path: str, value) -> None:
+    """Set (or, with value None, remove) a dotted path in plain data, creating mappings."""
+    toks = split_path(path)
+    obj = data
+    for tok in toks[:-1]:
+        if isinstance(tok, int):
+            obj = obj[tok]
+        else:
+            if obj.get(tok) is None:
+                obj[tok] = {}
+            obj = obj[tok]
+    last = toks[-1]
+    if value is None:
+        if isinstance(obj, dict):
+            obj.pop(last, None)
+    else:
+        obj[last] = value
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A varied scenario quantity: its path, SI unit ('1' for plain numbers) and base value."""
+
+    path: str
+    si_unit: str
+    base: float
+
+    @property
+    def dimensionless(self) -> bool:
+        return self.si_unit == "1"
+
+    def text(self, value: float):
+        """The value as scenario input: text with the SI unit, or a plain float."""
+        v = float(value)
+        return v if self.dimensionless else f"{v!r} {self.si_unit}"
+
+    def parse(self, given, where) -> float:
+        """A sweep-file value for this quantity -> SI; ScenarioError at ``where`` (file, line, col, path)."""
+        file, line, col, p = where
+        if self.dimensionless:
+            if isinstance(given, bool) or not isinstance(given, (int, float)):
+                if isinstance(given, str):
+                    try:
+                        return float(given)
+                    except ValueError:
+                        pass
+                raise ScenarioError(file, line, col, p, f"expected a plain number ({self.path} is dimensionless), got {given!r}")
+            return float(given)
+        try:
+            return units.parse(given, _KIND_BY_UNIT[self.si_unit])
+        except units.UnitError as exc:
+            raise ScenarioError(file, line, col, p, f"{exc} (for {self.path})") from None
+
+
+# --------------------------------------------------------------------------- the plan
+
+
+@dataclass
+class Plan:
+    """Everything the sweep needs, resolved against the base (made by after_load)."""
+
+    base_file: str
+    base_text: str
+    base_data: dict
+    frequency: dict
+    quantities: dict[str, Quantity]
+    axes: list[dict] = field(default_factory=list)
+    distributions: list[dict] = field(default_factory=list)
+    variables: list[dict] = field(default_factory=list)
+
+    def variant(self, values: dict[str, float]) -> dict:
+        """Plain scenario data of the base with ``values`` (path -> SI) substituted."""
+        data = copy.deepcopy(self.base_data)
+        for path, v in values.items():
+            set_path(data, path, self.quantities[path].text(v))
+        return data
+
+
+def _where(located, file, loc):
+    line, col = located.lookup(loc)
+    return (file, line, col, ".".join(str(p) for p in loc))
+
+
+def _resolve_quantity(plan_q: dict, base_model, path: str, located, file: str, loc) -> Quantity:
+    if path in plan_q:
+        return plan_q[path]
+    line, col = located.lookup(loc)
+    try:
+        v = model_value(base_model, path)
+    except KeyError as exc:
+        raise ScenarioError(file, line, col, ".".join(map(str, loc)), f"unknown field path {path!r} in the base scenario ({exc.args[0]})") from None
+    if isinstance(v, Q):
+        q = Quantity(path, v.si_unit, float(v.si))
+    elif isinstance(v, float) and not isinstance(v, bool):
+        q = Quantity(path, "1", float(v))
+    else:
+        raise ScenarioError(file, line, col, ".".join(map(str, loc)), f"expected the path of a quantity or number, {path!r} is {type(v).__name__}")
+    plan_q[path] = q
+    return q
+
+
+def _check_variant(plan: Plan, values: dict, located, file, loc) -> None:
+    """Validate one variant in the parent; a problem becomes a ScenarioError at ``loc`` of the sweep file."""
+    try:
+        Scenario.model_validate(plan.variant(values))
+    except Exception as exc:  # pydantic ValidationError
+        errs = getattr(exc, "errors", None)
+        msg = str(exc)
+        if errs:
+            e = errs(include_url=False)[0]
+            msg = f"{'.'.join(map(str, e['loc']))}: {e['msg'].removeprefix('Value error, ')}"
+        line, col = located.lookup(loc)
+        shown = ", ".join(f"{p} = {plan.quantities[p].text(v)!s}" for p, v in values.items())
+        raise ScenarioError(file, line, col, ".".join(map(str, loc)), f"the variant with {shown} is not a valid design: {msg}") from None
+
+
+def after_load(model, base_dir: Path, located, file: str) -> None:
+    """Resolve the base scenario and every path and value of the sweep (located errors)."""
+    from reportgen import scenario as scn
+
+    base_path = (Path(base_dir) / model.base)
+    loc_base = ("base",)
+    line, col = located.lookup(loc_base)
+    try:
+        raw = base_path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ScenarioError(file, line, col, "base", f"cannot read the base scenario {model.base!r}: {exc.strerror or exc}") from None
+    base_model = scn.load_text(raw, str(base_path))  # its own located errors
+    if getattr(base_model, "kind", "design") != "design":
+        raise ScenarioError(file, line, col, "base", f"expected a design scenario as base, got kind {base_model.kind!r}")
+    data, _ = parse_yaml(raw, str(base_path))
+    # the sweep's own frequency grid, as given in the sweep file
+    freq = {"min": model.frequency.min.given, "max": model.frequency.max.given,
+            "points": model.frequency.points, "spacing": model.frequency.spacing}
+    data["frequency"] = dict(freq)
+    for path, value in model.sweep.set.items():
+        loc = ("sweep", "set", path)
+        toks = split_path(path)
+        if toks[0] not in Scenario.model_fields:
+            line, col = located.lookup(loc, prefer_key=True)
+            raise ScenarioError(file, line, col, f"sweep.set.{path}", f"unknown field path {path!r}")
+        set_path(data, path, value)
+    line, col = located.lookup(("sweep", "set"))
+    try:
+        base_valid = Scenario.model_validate(data)
+    except Exception as exc:
+        e = exc.errors(include_url=False)[0] if hasattr(exc, "errors") else {"loc": (), "msg": str(exc)}
+        raise ScenarioError(file, line, col, "sweep.set", f"the base with these settings is not a valid design: "
+                            f"{'.'.join(map(str, e['loc']))}: {e['msg'].removeprefix('Value error, ')}") from None
+    plan = Plan(base_file=model.base, base_text=raw, base_data=data, frequency=freq, quantities={})
+    qs = plan.quantities
+    sw = model.sweep
+    for i, ax in enumerate(sw.grid):
+        q = _resolve_quantity(qs, base_valid, ax.path, located, file, ("sweep", "grid", i, "path"))
+        lo = q.parse(ax.from_, _where(located, file, ("sweep", "grid", i, "from")))
+        hi = q.parse(ax.to, _where(located, file, ("sweep", "grid", i, "to")))
+        if ax.spacing == "log":
+            if not (lo > 0 and hi > 0):
+                ln, cl = located.lookup(("sweep", "grid", i, "spacing"))
+                raise ScenarioError(file, ln, cl, f"sweep.grid.{i}.spacing", "expected positive from/to for log spacing")
+            vals = np.geomspace(lo, hi, ax.points)
+        else:
+            vals = np.linspace(lo, hi, ax.points)
+        vals = [float(v) for v in vals]
+        vals[0], vals[-1] = lo, hi
+        for end, key in ((lo, "from"), (hi, "to")):
+            _check_variant(plan, {ax.path: end}, located, file, ("sweep", "grid", i, key))
+        plan.axes.append({"path": ax.path, "unit": q.si_unit, "values": vals, "spacing": ax.spacing})
+    if len({a["path"] for a in plan.axes}) != len(plan.axes):
+        ln, cl = located.lookup(("sweep", "grid"))
+        raise ScenarioError(file, ln, cl, "sweep.grid", "expected each path at most once")
+    if sw.montecarlo is not None:
+        for i, d in enumerate(sw.montecarlo.distributions):
+            base_loc = ("sweep", "montecarlo", "distributions", i)
+            q = _resolve_quantity(qs, base_valid, d.path, located, file, base_loc + ("path",))
+            plan.distributions.append(_resolve_distribution(q, d, located, file, base_loc))
+        paths = [d["path"] for d in plan.distributions]
+        if len(set(paths)) != len(paths):
+            ln, cl = located.lookup(("sweep", "montecarlo", "distributions"))
+            raise ScenarioError(file, ln, cl, "sweep.montecarlo.distributions", "expected each path at most once")
+    if sw.optimise is not None:
+        for i, v in enumerate(sw.optimise.variables):
+            base_loc = ("sweep", "optimise", "variables", i)
+            q = _resolve_quantity(qs, base_valid, v.path, located, file, base_loc + ("path",))
+            lo = q.parse(v.low, _where(located, file, base_loc + ("low",)))
+            hi = q.parse(v.high, _where(located, file, base_loc + ("high",)))
+            if not hi > lo:
+                ln, cl = located.lookup(base_loc + ("high",))
+                raise ScenarioError(file, ln, cl, ".".join(map(str, base_loc + ("high",))), "expected high > low")
+            for end, key in ((lo, "low"), (hi, "high")):
+                _check_variant(plan, {v.path: end}, located, file, base_loc + (key,))
+            plan.variables.append({"path": v.path, "unit": q.si_unit, "low": lo, "high": hi})
+    model._plan = plan
+
+
+def _resolve_distribution(q: Quantity, d, located, file, loc) -> dict:
+    def val(name):
+        given = getattr(d, name)
+        return None if given is None else q.parse(given, _where(located, file, loc + (name,)))
+
+    def sd_of(name):  # absolute spread: same unit as the quantity
+        given = getattr(d, name)
+        return None if given is None else q.parse(given, _where(located, file, loc + (name,)))
+
+    mean = val("mean")
+    mean = q.base if mean is None else mean
+    out = {"path": q.path, "unit": q.si_unit, "distribution": d.distribution, "mean": mean}
+    if d.distribution in ("normal", "lognormal", "truncated_normal"):
+        sd = sd_of("sd")
+        out["sd"] = sd if sd is not None else d.relative_sd * abs(mean)
+        if not out["sd"] > 0:
+            ln, cl = located.lookup(loc)
+            raise ScenarioError(file, ln, cl, ".".join(map(str, loc)), "expected a positive spread")
+        if d.distribution == "lognormal" and not mean > 0:
+            ln, cl = located.lookup(loc)
+            raise ScenarioError(file, ln, cl, ".".join(map(str, loc)), "expected a positive mean for a lognormal distribution")
+    if d.distribution == "truncated_normal":
+        if d.truncate_sd is not None:
+            out["low"], out["high"] = mean - d.truncate_sd * out["sd"], mean + d.truncate_sd * out["sd"]
+        else:
+            out["low"], out["high"] = val("low"), val("high")
+    if d.distribution == "uniform":
+        if d.relative_half_width is not None:
+            out["low"], out["high"] = mean * (1 - d.relative_half_width), mean * (1 + d.relative_half_width)
+        else:
+            out["low"], out["high"] = val("low"), val("high")
+    if "low" in out and not out["high"] > out["low"]:
+        ln, cl = located.lookup(loc)
+        raise ScenarioError(file, ln, cl, ".".join(map(str, loc)), "expected high > low")
+    return out
+
+
+# --------------------------------------------------------------------------- distributions
+
+
+def ppf(dist: dict, u):
+    """Inverse CDF of a resolved distribution at probabilities ``u`` (SI values)."""
+    from scipy import stats
+
+    u = np.asarray(u, dtype=float)
+    kind, m = dist["distribution"], dist["mean"]
+    if kind == "normal":
+        return m + dist["sd"] * stats.norm.ppf(u)
+    if kind == "lognormal":
+        s2 = math.log1p((dist["sd"] / m) ** 2)
+        return np.exp(math.log(m) - 0.5 * s2 + math.sqrt(s2) * stats.norm.ppf(u))
+    if kind == "uniform":
+        return dist["low"] + (dist["high"] - dist["low"]) * u
+    a, b = (dist["low"] - m) / dist["sd"], (dist["high"] - m) / dist["sd"]
+    return m + dist["sd"] * stats.truncnorm.ppf(u, a, b)
+
+
+def draw_samples(distributions: list[dict], n: int, seed: int) -> np.ndarray:
+    """All Monte-Carlo inputs (n, n_dist) in SI, drawn in the parent from one SeedSequence.
+
+    One uniform per sample and quantity (row-major, in the order of the file), mapped
+    through each inverse CDF: reproducible bit for bit from the seed."""
+    rng = np.random.default_rng(np.random.SeedSequence(seed))
+    u = rng.random((n, len(distributions)))
+    return np.column_stack([ppf(d, u[:, j]) for j, d in enumerate(distributions)]) if distributions else np.zeros((n, 0))
+
+
+# --------------------------------------------------------------------------- one design
+
+
+def _f(x):
+    if x is None:
+        return None
+    if isinstance(x, (bool, np.bool_)):
+        return bool(x)
+    if isinstance(x, (int, np.integer)):
+        return int(x)
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+_BLAS_SETTERS: list | None = None
+
+
+def _blas_setters() -> list:
+    """(get, set) thread-count functions of every OpenBLAS loaded by numpy/scipy (ctypes)."""
+    global _BLAS_SETTERS
+    if _BLAS_SETTERS is None:
+        import ctypes
+
+        found = []
+        try:
+            with open("/proc/self/maps", encoding="utf-8") as fh:
+                libs = sorted({line.split()[-1] for line in fh if "openblas" in line and line.rstrip().endswith(".so")})
+        except OSError:  # pragma: no cover - not Linux
+            libs = []
+        for lib in libs:
+            try:
+                h = ctypes.CDLL(lib)
+            except OSError:  # pragma: no cover
+                continue
+            for get, set_ in (("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
+                              ("scipy_openblas_get_num_threads", "scipy_openblas_set_num_threads"),
+                              ("openblas_get_num_threads", "openblas_set_num_threads")):
+                if hasattr(h, get) and hasattr(h, set_):
+                    found.append((getattr(h, get), getattr(h, set_)))
+                    break
+        _BLAS_SETTERS = found
+    return _BLAS_SETTERS
+
+
+@contextlib.contextmanager
+def single_threaded_blas():
+    """Run with one BLAS thread (restored afterwards).
+
+    Each design is small (42x42 eigenproblems): BLAS threads only fight the other
+    workers for the cores, and the same thread count everywhere (in-process, pool,
+    Dask) keeps the numbers bit-identical."""
+    setters = _blas_setters()
+    old = [get() for get, _ in setters]
+    for _, set_ in setters:
+        set_(1)
+    try:
+        yield
+    finally:
+        for (_, set_), n in zip(setters, old):
+            set_(n)
+
+
+def _versions_once() -> None:
+    """compute() asks importlib.metadata for ten package versions on every call (~20 ms,
+    a sixth of a design); the versions cannot change inside a worker, so ask once.
+    The per-design results of a sweep do not keep them (the sweep records its own)."""
+    import reportgen.compute as compute_module
+
+    fn = compute_module.software_versions
+    if getattr(fn, "_sweep_cached", False):
+        return
+    cached = functools.lru_cache(maxsize=1)(fn)
+
+    def software_versions() -> dict[str, str]:
+        return dict(cached())
+
+    software_versions._sweep_cached = True
+    software_versions.__doc__ = fn.__doc__
+    compute_module.software_versions = software_versions
+
+
+def evaluate(task: dict) -> dict:
+    """Validate and compute one design (full=False) with one BLAS thread; runs in a worker."""
+    _versions_once()
+    with single_threaded_blas():
+        return _evaluate(task)
+
+
+def _evaluate(task: dict) -> dict:
+    from reportgen.compute import compute
+
+    try:
+        sc = Scenario.model_validate(task["data"])
+    except Exception as exc:
+        errs = getattr(exc, "errors", None)
+        msg = str(exc).splitlines()[0]
+        if errs:
+            e = errs(include_url=False)[0]
+            msg = f"{'.'.join(map(str, e['loc']))}: {e['msg'].removeprefix('Value error, ')}"
+        return {"error": f"invalid design: {msg}", "metrics": None}
+    try:
+        r = compute(sc, "", full=False)
+    except Exception as exc:  # a physics failure of one design must not lose the sweep
+        return {"error": f"computation failed: {type(exc).__name__}: {exc}", "metrics": None}
+    met = r["metrics"]
+    metrics = {k: _f(met.get(k)) for k in ALL_METRICS}
+    out = {"error": None, "metrics": metrics, "failed_checks": list(met.get("failed_checks", [])),
+           "constraints": constraint_margins(sc, r)}
+    if task.get("spectra"):
+        out["spectra"] = {k: [float(v) for v in r["spectra"][k]] for k in SPECTRA if k in r["spectra"]}
+    return out
+
+
+def constraint_margins(sc, r) -> dict:
+    """Design checks as signed margins (>= 0 passes) where the check has a number."""
+    from reportgen.analysis.sdof import RESONANCE_RANGE_HZ
+
+    out = {}
+    for c in r["checks"]:
+        cid = c["id"]
+        margin = None
+        if cid == "resonance_range":
+            f0 = r["derived"]["slab_resonance_hz"]
+            margin = min(f0 - RESONANCE_RANGE_HZ[0], RESONANCE_RANGE_HZ[1] - f0)
+        elif cid == "rail_deflection" and sc.limits.rail_deflection is not None:
+            margin = sc.limits.rail_deflection.si - r["derived"]["max_rail_deflection_m"]
+        elif cid == "rail_stress" and sc.limits.rail_bending_stress is not None and "max_rail_stress_pa" in r["derived"]:
+            margin = sc.limits.rail_bending_stress.si - r["derived"]["max_rail_stress_pa"]
+        out[cid] = {"passed": bool(c["passed"]), "margin": _f(margin), "unit": CONSTRAINT_UNITS.get(cid, "-")}
+    return out
+
+
+# --------------------------------------------------------------------------- the sweep
+
+
+def grid_points(axes: list[dict]) -> list[dict[str, float]]:
+    """Full grid, first axis slowest (row-major over the axes in file order)."""
+    return [dict(zip([a["path"] for a in axes], combo)) for combo in itertools.product(*[a["values"] for a in axes])]
+
+
+def _sample(index, values, res, plan) -> dict:
+    row = {"index": index, "inputs": {p: _f(v) for p, v in values.items()},
+           "inputs_given": {p: plan.quantities[p].text(v) for p, v in values.items()}}
+    row.update(res)
+    return row
+
+
+def _percentiles(values: list, qs=(5.0, 50.0, 95.0)):
+    a = np.asarray([v for v in values if v is not None], dtype=float)
+    if a.size == 0:
+        return None
+    p = np.percentile(a, qs, axis=0)
+    return {"p5": p[0], "p50": p[1], "p95": p[2], "mean": a.mean(axis=0), "sd": a.std(axis=0, ddof=1) if a.shape[0] > 1 else 0 * a[0],
+            "n": int(a.shape[0])}
+
+
+def _listify(d):
+    return {k: ([float(x) for x in np.ravel(v)] if isinstance(v, np.ndarray) and np.ndim(v) else
+                (float(v) if isinstance(v, (float, np.floating)) else v)) for k, v in d.items()}
+
+
+def run_sweep(model, runner) -> dict:
+    """Every phase of the sweep through ``runner(tasks, label) -> results``; the results contract."""
+    plan: Plan = model._plan
+    sw = model.sweep
+    out: dict[str, Any] = {}
+    base_res = runner([{"data": plan.variant({}), "spectra": True}], "base design")[0]
+    out["base"] = {"file": plan.base_file, "sha256": sha256_text(plan.base_text), "result": base_res}
+
+    if plan.axes:
+        pts = grid_points(plan.axes)
+        res = runner([{"data": plan.variant(v), "spectra": True} for v in pts], "grid")
+        out["grid"] = {"axes": plan.axes, "shape": [len(a["values"]) for a in plan.axes],
+                       "samples": [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(pts, res))]}
+
+    if sw.sensitivity:
+        rows = []
+        for a in plan.axes:
+            rows.append((a["path"], a["values"][0], a["values"][-1], "grid range"))
+        for d in plan.distributions:
+            lo, hi = (float(x) for x in ppf(d, [0.05, 0.95]))
+            rows.append((d["path"], lo, hi, "5 % / 95 % of the distribution"))
+        for v in plan.variables:
+            rows.append((v["path"], v["low"], v["high"], "optimiser bounds"))
+        seen, uniq = set(), []
+        for r_ in rows:
+            if r_[0] not in seen:
+                seen.add(r_[0])
+                uniq.append(r_)
+        tasks = []
+        for path, lo, hi, _ in uniq:
+            tasks += [{"data": plan.variant({path: lo}), "spectra": False}, {"data": plan.variant({path: hi}), "spectra": False}]
+        res = runner(tasks, "sensitivity") if tasks else []
+        out["sensitivity"] = {"rows": [
+            {"path": path, "unit": plan.quantities[path].si_unit, "base": plan.quantities[path].base, "low": lo, "high": hi,
+             "basis": basis, "low_result": res[2 * i], "high_result": res[2 * i + 1]}
+            for i, (path, lo, hi, basis) in enumerate(uniq)]}
+
+    if sw.montecarlo is not None:
+        mc = sw.montecarlo
+        x = draw_samples(plan.distributions, mc.samples, mc.seed)
+        paths = [d["path"] for d in plan.distributions]
+        vals = [dict(zip(paths, (float(v) for v in row))) for row in x]
+        res = runner([{"data": plan.variant(v), "spectra": True} for v in vals], "Monte Carlo")
+        samples = [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(vals, res))]
+        ok = [s for s in samples if s["error"] is None]
+        stats = {}
+        for m in ALL_METRICS:
+            p = _percentiles([s["metrics"][m] for s in ok])
+            if p is not None:
+                stats[m] = _listify(p)
+        spectra = {}
+        for k in SPECTRA:
+            rows_ = [s["spectra"][k] for s in ok if k in s.get("spectra", {})]
+            if rows_:
+                spectra[k] = _listify(_percentiles(rows_))
+        out["montecarlo"] = {"seed": mc.seed, "samples_requested": mc.samples, "samples_valid": len(ok),
+                             "distributions": plan.distributions, "samples": samples,
+                             "metric_statistics": stats, "spectra_percentiles": spectra,
+                             "pass_rate": (sum(s["metrics"]["all_checks_passed"] for s in ok) / len(ok)) if ok else None}
+
+    if sw.optimise is not None:
+        from reportgen.sweep.optimiser import optimise
+
+        out["optimisation"] = optimise(plan, sw.optimise, runner)
+    return out

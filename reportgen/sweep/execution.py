@@ -1,0 +1,154 @@
+"""Running the designs of a sweep: in-process (1 worker), a local process pool
+(default: every core) or an existing Dask distributed cluster.
+
+The results never depend on where the designs ran: every input is drawn and
+every variant built in the parent, results come back in task order.
+
+Scheduler: ``REPORTGEN_SCHEDULER`` (environment; what ``reportgen --scheduler``
+sets) overrides the sweep file's ``execution.scheduler``.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import time
+from typing import Callable, Optional
+
+from reportgen.sweep.engine import evaluate
+
+ENV_SCHEDULER = "REPORTGEN_SCHEDULER"
+ENV_WORKERS = "REPORTGEN_WORKERS"
+
+
+def _worker_signals() -> None:
+    """Worker initializer: the parent handles Ctrl-C; SIGTERM (from the parent's clean-up)
+    ends the worker (a forked worker would otherwise inherit the CLI's SIGTERM handler)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def _progress(total: int, label: str):
+    from tqdm import tqdm
+
+    tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
+    # on a terminal at once; otherwise only if the phase takes more than 1 s
+    return tqdm(total=total, desc=f"reportgen sweep: {label}", unit="design", file=sys.stderr,
+                delay=0.0 if tty else 1.0, mininterval=0.2 if tty else 5.0, leave=False, dynamic_ncols=True)
+
+
+class Runner:
+    """``runner(tasks, label) -> results`` (same order); use as a context manager."""
+
+    def __init__(self, workers: Optional[int] = None, scheduler: Optional[str] = None, progress: bool = True,
+                 func: Callable = evaluate):
+        self.scheduler = scheduler
+        self.workers = workers or os.cpu_count() or 1
+        self.progress = progress
+        self.func = func
+        self._pool = None
+        self._client = None
+        self.n_evaluated = 0
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        self.close(cancel=exc_type is not None)
+        return False
+
+    def close(self, cancel: bool = False) -> None:
+        if self._pool is not None:
+            pool, self._pool = self._pool, None
+            if cancel:
+                procs = list((getattr(pool, "_processes", None) or {}).values())
+                for p in procs:  # do not wait for running designs after Ctrl-C / SIGTERM
+                    try:
+                        p.terminate()
+                    except Exception:  # pragma: no cover
+                        pass
+                for p in procs:
+                    p.join(timeout=5)
+                pool.shutdown(wait=True, cancel_futures=True)
+            else:
+                pool.shutdown(wait=True)
+        if self._client is not None:
+            client, self._client = self._client, None
+            client.close()
+
+    def _bar(self, n, label):
+        return _progress(n, label) if self.progress else None
+
+    def __call__(self, tasks: list, label: str = "designs") -> list:
+        if not tasks:
+            return []
+        self.n_evaluated += len(tasks)
+        if self.scheduler:
+            return self._dask(tasks, label)
+        if self.workers <= 1 or len(tasks) == 1 and self._pool is None:
+            bar = self._bar(len(tasks), label)
+            out = []
+            try:
+                for t in tasks:
+                    out.append(self.func(t))
+                    if bar is not None:
+                        bar.update(1)
+            finally:
+                if bar is not None:
+                    bar.close()
+            return out
+        return self._local(tasks, label)
+
+    def _local(self, tasks, label):
+        from concurrent.futures import ProcessPoolExecutor, as_completed
+
+        if self._pool is None:
+            self._pool = ProcessPoolExecutor(max_workers=self.workers, initializer=_worker_signals)
+        futures = {self._pool.submit(self.func, t): i for i, t in enumerate(tasks)}
+        out = [None] * len(tasks)
+        bar = self._bar(len(tasks), label)
+        try:
+            for fut in as_completed(futures):
+                out[futures[fut]] = fut.result()
+                if bar is not None:
+                    bar.update(1)
+        except BaseException:
+            for fut in futures:
+                fut.cancel()
+            raise
+        finally:
+            if bar is not None:
+                bar.close()
+        return out
+
+    def _dask(self, tasks, label):
+        from dask.distributed import Client
+
+        if self._client is None:
+            self._client = Client(self.scheduler, set_as_default=False)
+        futures = self._client.map(self.func, tasks, pure=False)
+        bar = self._bar(len(tasks), label)
+        try:
+            done = 0
+            while done < len(futures):
+                time.sleep(0.05)
+                now = sum(1 for f in futures if f.done())
+                if bar is not None and now > done:
+                    bar.update(now - done)
+                done = now
+            return self._client.gather(futures)  # in task order; raises a task's error
+        except BaseException:
+            self._client.cancel(futures)
+            raise
+        finally:
+            if bar is not None:
+                bar.close()
+
+
+def runner_for(model, *, workers: Optional[int] = None, scheduler: Optional[str] = None, progress: bool = True) -> Runner:
+    """The runner a sweep file and the environment ask for (explicit arguments win)."""
+    sched = scheduler or os.environ.get(ENV_SCHEDULER) or model.execution.scheduler
+    env_w = os.environ.get(ENV_WORKERS)
+    w = workers or (int(env_w) if env_w and env_w.isdigit() else None) or model.execution.workers
+    return Runner(workers=w, scheduler=sched or None, progress=progress)
