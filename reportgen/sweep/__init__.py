@@ -23,7 +23,7 @@ def compute(model, scenario_text: str, *, workers=None, scheduler=None, progress
 
 
 def render(model, results: dict, scenario_text: str, out) -> dict:
-    from reportgen.sweep.render import render_sweep
+    from reportgen.sweep.report import render_sweep
 
     return render_sweep(model, results, scenario_text, out)
 
