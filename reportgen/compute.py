@@ -7,6 +7,7 @@ The returned dictionary is the ``results.json`` contract documented in
 from __future__ import annotations
 
 import platform
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -23,17 +24,22 @@ from reportgen.scenario import Scenario, sha256_text
 
 RESULTS_SCHEMA_VERSION = 1
 
-def software_versions() -> dict[str, str]:
-    """Versions of everything that can change a number or a byte of the report."""
+@lru_cache(maxsize=1)
+def _versions() -> tuple[tuple[str, str], ...]:
     from importlib.metadata import version
 
-    out = {"reportgen": reportgen.__version__, "python": platform.python_version()}
+    out = [("reportgen", reportgen.__version__), ("python", platform.python_version())]
     for dist in ("numpy", "scipy", "matplotlib", "weasyprint", "pydyf", "fonttools", "jinja2", "pint", "pydantic", "pyyaml"):
         try:
-            out[dist] = version(dist)
+            out.append((dist, version(dist)))
         except Exception:  # pragma: no cover - a missing optional dist
-            out[dist] = "not installed"
-    return out
+            out.append((dist, "not installed"))
+    return tuple(out)
+
+
+def software_versions() -> dict[str, str]:
+    """Versions of everything that can change a number or a byte of the report (read once)."""
+    return dict(_versions())
 
 
 def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str, Any]:

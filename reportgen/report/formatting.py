@@ -42,3 +42,19 @@ def hz(x) -> str:
 
 def passfail(ok) -> str:
     return "PASS" if ok else "FAIL"
+
+
+def qty(text, sig: int = 4) -> str:
+    """A quantity text such as '12.619146889603869 Hz' with its number to ``sig`` figures.
+
+    >>> qty("12.619146889603869 Hz"), qty(0.48672976391208467), qty("n/a")
+    ('12.62 Hz', '0.4867', 'n/a')
+    """
+    if isinstance(text, (int, float)) and not isinstance(text, bool):
+        return num(text, sig)
+    head, _, tail = str(text).partition(" ")
+    try:
+        value = float(head)
+    except ValueError:
+        return str(text)
+    return (num(value, sig) + (" " + tail if tail else "")).strip()

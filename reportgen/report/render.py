@@ -76,6 +76,7 @@ def _env() -> jinja2.Environment:
     env.filters["hz"] = formatting.hz
     env.filters["sci"] = formatting.sci
     env.filters["passfail"] = formatting.passfail
+    env.filters["qty"] = formatting.qty
     env.filters["b64"] = lambda text: base64.b64encode(text.encode("utf-8")).decode("ascii")
     return env
 

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import contextlib
 import copy
-import functools
 import itertools
 import math
 import re
@@ -385,28 +384,8 @@ def single_threaded_blas():
             set_(n)
 
 
-def _versions_once() -> None:
-    """compute() asks importlib.metadata for ten package versions on every call (~20 ms,
-    a sixth of a design); the versions cannot change inside a worker, so ask once.
-    The per-design results of a sweep do not keep them (the sweep records its own)."""
-    import reportgen.compute as compute_module
-
-    fn = compute_module.software_versions
-    if getattr(fn, "_sweep_cached", False):
-        return
-    cached = functools.lru_cache(maxsize=1)(fn)
-
-    def software_versions() -> dict[str, str]:
-        return dict(cached())
-
-    software_versions._sweep_cached = True
-    software_versions.__doc__ = fn.__doc__
-    compute_module.software_versions = software_versions
-
-
 def evaluate(task: dict) -> dict:
     """Validate and compute one design (full=False) with one BLAS thread; runs in a worker."""
-    _versions_once()
     with single_threaded_blas():
         return _evaluate(task)
 
