@@ -230,3 +230,23 @@ def test_small_report_renders(tmp_path):
     saved = json.loads((tmp_path / "rep" / "results.json").read_text())
     assert len(saved["grid"]["samples"]) == 6 and saved["kind"] == "sweep"
     assert (tmp_path / "rep" / "report.pdf").read_bytes()[:4] == b"%PDF"
+
+
+def test_sweep_report_byte_identical_across_processes_and_workers(tmp_path):
+    # The same sweep file rendered in two processes, with 1 and with 2 workers, gives the
+    # same bytes in every output file (figures, CSV, JSON, HTML, PDF).
+    import hashlib
+
+    f = tmp_path / "s.yaml"
+    f.write_text(HEAD + GRID.replace("sensitivity: false", "sensitivity: true"))
+    digests = []
+    for workers in ("1", "2"):
+        out = tmp_path / f"out{workers}"
+        env = dict(os.environ, REPORTGEN_WORKERS=workers)
+        p = subprocess.run([sys.executable, "-m", "reportgen", "report", str(f), "-o", str(out)],
+                           cwd=ROOT, capture_output=True, text=True, env=env)
+        assert p.returncode == 0, p.stderr
+        digests.append({str(q.relative_to(out)): hashlib.sha256(q.read_bytes()).hexdigest()
+                        for q in sorted(out.rglob("*")) if q.is_file()})
+    assert digests[0] == digests[1]
+    assert "report.pdf" in digests[0]
