@@ -1,0 +1,36 @@
+"""Byte identity of every shipped report against hashes recorded before a refactor.
+
+A refactor changes no number and no byte (DEVELOPERS.md, issue 11). The hashes in
+tests/golden/output_sha256.json were recorded by tests/golden/record.py from the
+code as it stood before the refactor; this test renders every shipped scenario
+with the CLI and compares every file (HTML, PDF, SVG, CSV, JSON, YAML copies).
+It guards against change and proves nothing about correctness.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+_spec = importlib.util.spec_from_file_location("golden_record", Path(__file__).parent / "golden" / "record.py")
+assert _spec is not None and _spec.loader is not None
+record = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(record)
+
+EXPECTED = json.loads(record.HASHES.read_text())
+
+
+def test_every_shipped_scenario_has_recorded_hashes():
+    assert sorted(EXPECTED) == record.scenario_names()
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_report_bytes_unchanged(name, tmp_path):
+    got = record.render_and_hash(name, tmp_path)
+    want = EXPECTED[name]
+    assert sorted(got) == sorted(want), "the set of files written changed"
+    changed = [f for f in want if got[f] != want[f]]
+    assert not changed, f"{name}: these outputs changed bytes: {changed}"
