@@ -8,7 +8,7 @@ STAMP  := $(VENV)/.installed
 SCENARIO ?= scenarios/compare_slab_vs_tie.yaml
 OUT    ?= out/$(basename $(notdir $(SCENARIO)))
 
-.PHONY: report test bench clean venv validate
+.PHONY: report test lint bench clean venv validate
 
 venv: $(STAMP)
 
@@ -27,6 +27,11 @@ validate: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check reportgen tests benchmarks
+	$(VENV)/bin/ruff format --check reportgen tests benchmarks
+	$(VENV)/bin/mypy
 
 bench: $(STAMP)
 	$(PY) benchmarks/run.py
