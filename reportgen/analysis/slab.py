@@ -12,7 +12,7 @@ import numpy as np
 
 from reportgen.analysis.common import as_list
 from reportgen.analysis.params import rail_parameters, slab_parameters
-from reportgen.models import bands, rail as rail_model, slab_1975, slab_exact, strip_modes
+from reportgen.models import bands, cross_modes_1975, rail as rail_model, slab_1975, slab_exact, strip_modes
 from reportgen.models.parameters import RailParameters, SlabParameters
 from reportgen.models.sdof import transmissibility_solid
 from reportgen.scenario import Scenario
@@ -128,7 +128,7 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
     disp = slab_exact.coupled_dispersion(rail, slab, kx, n_elements=N_ELEMENTS)
     slab_approx = []
     for n in (1, 2, 3, 4):
-        g4 = slab_1975.slab_cross_wavenumber(kx, n, slab.width) ** 4
+        g4 = cross_modes_1975.cross_wavenumber(kx, n, slab.width) ** 4
         slab_approx.append(np.sqrt(np.maximum(slab.bending_stiffness * (kx**4 + g4) + slab.support_stiffness, 0) / slab.mass_per_area))
     # the rail curve for three fastener stiffnesses (Fig. 2.2): x 1/4, x 1, x 4
     rail_family = [{"factor": fac, "omega": as_list(np.sqrt((rail.bending_stiffness * kx**4 + fac * rail.fastener_stiffness) / rail.mass_per_length))}
@@ -146,7 +146,7 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
             s = shapes[i, :, j]
             s = s / -s[0]  # normalised to -1 at the free edge y = 0, as Figs. 2.4/2.5
             curves.append({"kx_l": kl, "psi": as_list(s)})
-        limit = strip_modes.psi_large_kx_eq_2_7(n_1975, y, slab.width)
+        limit = cross_modes_1975.mode_shape_large_kx(y, n_1975, slab.width)
         limit = limit / -limit[0]
         shape_data[f"psi{n_1975}"] = {"curves": curves, "limit_eq_2_7": as_list(limit)}
 
@@ -166,7 +166,7 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
 
     # --- cut-ons and coincidence
     cut_exact = np.sort(np.asarray(sm.cut_on_frequencies(), dtype=float)) / (2 * np.pi)
-    cut_1975 = [float(slab_1975.slab_cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi) for n in (1, 2, 3, 4)]
+    cut_1975 = [float(cross_modes_1975.cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi) for n in (1, 2, 3, 4)]
     coinc = slab_exact.coincidence_frequencies(rail, slab, f_max, n_elements=N_ELEMENTS, mode=0)
     coinc_rock = slab_exact.coincidence_frequencies(rail, slab, f_max, n_elements=N_ELEMENTS, mode=1)
     coinc_1975 = slab_1975.coincidence_frequency(rail, slab, n=1)

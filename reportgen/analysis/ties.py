@@ -47,7 +47,7 @@ def compute_ties(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
     e258c = ties_1975.eq_2_58_integrated_spectrum(omega, rail, ties, cm["gamma"], cm["psi_y0"], form="corrected") / L**2
     cm_all = ties_1975.tie_cross_modes(ties, n_elastic=3, include_rocking=True)
     e257_rock = ties_1975.eq_2_57_integrated_spectrum(omega, rail, ties, cm_all["gamma"], cm_all["psi_y0"]) / L**2
-    k1 = ties_1975.kappa_1(rail)
+    k1 = rail_model.kappa1(rail)
     e259 = ties_1975.eq_2_59_integrated_spectrum(omega, omega_os, ties.support_loss_factor, L, k1) / L**2
     second = float(ties_1975.eq_2_59_second_factor(L, k1))
     second_correct = float(ties_1975.eq_2_59_second_factor(L, k1, "delta0"))

@@ -15,6 +15,12 @@ Public API
     Driving-point receptance :math:`\\xi(0)/q` of the infinite rail [m/N], closed form.
 :func:`point_impedance`
     :math:`z_r = q/(-j\\omega\\xi(0))` [N s/m].
+:func:`rail_wavenumber_integral`
+    :math:`\\frac{1}{2\\pi}\\int dk_x/[(1 + k_x^4/\\kappa_1)^2 + \\delta_r^2]` [1/m]
+    (eq. 2.38/2.57) and the factor :math:`(\\kappa_1/64)^{1/4}` of eqs. 2.39, 2.54,
+    2.58, 2.59.
+:func:`rigid_base_integrated_force_spectrum`
+    Floor-force spectrum of the rail on a rigid base [m^-2].
 
 Derivation of the point receptance
 ----------------------------------
@@ -36,6 +42,11 @@ gives :math:`\\xi(0) = q\\beta/(2K_r)` (Hetényi 1946). Undamped, above
 :math:`\\omega_{or}`: :math:`a = |k_r|e^{-j\\pi/4}` and
 :math:`\\xi(0)/q = (-1 + j)/(4E_rI_r|k_r|^3)` (near field + propagating wave,
 cf. eq. 2.17a).
+
+References
+----------
+.. [1] J.E. Manning, D.C. Hyland, G. Tocci, *Vibration Prediction Model for
+   Floating-Slab Rail Transit Track*, UMTA-MA-06-0025-75-13, US DOT, 1975.
 """
 
 from __future__ import annotations
@@ -51,7 +62,11 @@ __all__ = [
     "dispersion_frequency",
     "point_receptance",
     "point_impedance",
+    "rail_wavenumber_integral",
+    "rigid_base_integrated_force_spectrum",
 ]
+
+_SQRT2 = np.sqrt(2.0)
 
 
 def natural_frequency(rail: RailParameters) -> float:
@@ -151,6 +166,73 @@ def point_impedance(rail: RailParameters, omega):
     """
     w = np.asarray(omega, dtype=float)
     return 1.0 / (-1j * w * point_receptance(rail, w))
+
+
+def rail_wavenumber_integral(kappa1, delta_r=0.0, form="exact"):
+    r"""The rail wavenumber integral of eq. 2.38/2.57 of [1]_ and its approximations [1/m].
+
+    .. math::
+
+        I = \frac{1}{2\pi}\int_{-\infty}^{\infty}
+        \frac{dk_x}{(1 + k_x^4/\kappa_1)^2 + \delta_r^2}
+        = \frac{\kappa_1^{1/4}}{2\sqrt2}\,
+        \frac{\sin(\tfrac34\arctan\delta_r)}{\delta_r(1+\delta_r^2)^{3/8}}
+
+    (exact, by partial fractions in :math:`1 + u^4 \mp j\delta_r` and
+    :math:`\int du/(c + u^4) = \pi/(\sqrt2 c^{3/4})`, valid for every
+    :math:`\delta_r \ge 0`; equivalently :math:`(\kappa_1/64)^{1/4}
+    \operatorname{Im}[(1 - j\delta_r)^{-3/4}]/\delta_r`). The integral is the
+    squared rail-on-fastener transmissibility of the rigid-base rail (eq. 2.36
+    and eq. 2.57 of [1]_, both with :math:`\delta_r \to 0` in eq. 2.38).
+
+    The published factor :math:`(\kappa_1/64)^{1/4} = \kappa_1^{1/4}/(2\sqrt2)`
+    of eqs. 2.39, 2.54, 2.58 and 2.59 is the integral of the *first* power,
+    :math:`\frac{1}{2\pi}\int dk_x/(1 + k_x^4/\kappa_1)`, i.e. 4/3 (+1.25 dB)
+    of the :math:`\delta_r \to 0` value :math:`3\kappa_1^{1/4}/(8\sqrt2)` of
+    the squared one (see ``docs/errata.md``). For RE 100 rail at
+    :math:`f_{or}` = 200 Hz it is 1/4.5 ft^-1 (eq. 2.55).
+
+    Parameters
+    ----------
+    kappa1 : array_like
+        :math:`\kappa_1` [1/m^4].
+    delta_r : array_like, default 0
+        Fastener loss factor [-].
+    form : {"exact", "delta0", "published"}
+        ``"exact"``: the closed form above. ``"delta0"``: its
+        :math:`\delta_r \to 0` limit (eq. 2.38 correctly integrated),
+        :math:`3\kappa_1^{1/4}/(8\sqrt2)`. ``"published"``:
+        :math:`(\kappa_1/64)^{1/4}` of eqs. 2.39, 2.54, 2.58, 2.59.
+
+    Returns
+    -------
+    numpy.ndarray or float
+        :math:`I` [1/m].
+
+    Examples
+    --------
+    >>> round(float(rail_wavenumber_integral(1.0, form="published")), 12)
+    0.353553390593
+    >>> round(float(rail_wavenumber_integral(1.0, form="delta0")), 12)
+    0.265165042945
+    >>> round(float(rail_wavenumber_integral(1.0, 0.2)), 12)
+    0.256949943442
+    >>> round(float(rail_wavenumber_integral(64.0)), 12)
+    0.75
+    """
+    k4 = np.asarray(kappa1, dtype=float) ** 0.25
+    d = np.asarray(delta_r, dtype=float)
+    if form == "published":
+        return (np.asarray(kappa1, dtype=float) / 64.0) ** 0.25 + 0.0 * d
+    if form == "delta0":
+        return 3.0 * k4 / (8.0 * _SQRT2) + 0.0 * d
+    if form != "exact":
+        raise ValueError("form must be 'exact', 'delta0' or 'published'")
+    safe = np.where(d > 0.0, d, 1.0)
+    ratio = np.where(d > 0.0,
+                     np.sin(0.75 * np.arctan(safe)) / (safe * (1.0 + safe**2) ** 0.375),
+                     0.75)
+    return k4 / (2.0 * _SQRT2) * ratio
 
 
 def rigid_base_integrated_force_spectrum(rail: RailParameters, width: float, frequency_hz):

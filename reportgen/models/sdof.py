@@ -155,6 +155,12 @@ def damping_ratio_from_loss_factor(loss_factor, frequency_hz, resonance_hz):
     return np.asarray(loss_factor) * np.asarray(resonance_hz) / (2.0 * np.asarray(frequency_hz))
 
 
+def _ratio2_loss2(frequency_hz, resonance_hz, loss_factor):
+    """Squared frequency ratio :math:`(f/f_{os})^2` and squared loss factor of eq. 2.47 / eq. 4.1."""
+    r2 = (np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)) ** 2
+    return r2, np.asarray(loss_factor, dtype=float) ** 2
+
+
 def transmissibility_solid(frequency_hz, resonance_hz, loss_factor):
     r"""Force transmissibility for solid (hysteretic) damping, eq. 2.47 of [1].
 
@@ -185,8 +191,7 @@ def transmissibility_solid(frequency_hz, resonance_hz, loss_factor):
     >>> round(float(transmissibility_solid(np.sqrt(2.0), 1.0, 0.3)), 12)
     1.0
     """
-    r2 = (np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)) ** 2
-    eta2 = np.asarray(loss_factor, dtype=float) ** 2
+    r2, eta2 = _ratio2_loss2(frequency_hz, resonance_hz, loss_factor)
     return np.sqrt((1.0 + eta2) / ((r2 - 1.0) ** 2 + eta2))
 
 
@@ -238,8 +243,7 @@ def transmissibility_eq_4_1_as_printed(frequency_hz, resonance_hz, loss_factor):
     numpy.ndarray or float
         The printed expression [-].
     """
-    r2 = (np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)) ** 2
-    eta2 = np.asarray(loss_factor, dtype=float) ** 2
+    r2, eta2 = _ratio2_loss2(frequency_hz, resonance_hz, loss_factor)
     return np.sqrt(1.0 + eta2) / ((r2 - 1.0) ** 2 + eta2)
 
 

@@ -38,25 +38,20 @@ from typing import NamedTuple
 
 import numpy as np
 
+from reportgen.models import rail as rail_model
+from reportgen.models.cross_modes_1975 import cross_wavenumber, cross_wavenumber4_coefficients
 from reportgen.models.parameters import RailParameters, SlabParameters
 
 __all__ = [
     "DerivedParameters",
     "derived_parameters",
-    "rail_wavenumber_parameter",
-    "rail_resonance_frequency",
     "slab_resonance_frequency",
     "slab_wavenumber_parameter",
     "slab_wavenumber_parameter_appendix_a",
     "mass_ratio",
     "coupling_separation",
     "coupling_separation_as_printed",
-    "rail_free_wavenumber4",
     "slab_alpha4",
-    "slab_cross_wavenumber",
-    "slab_alpha_times_width",
-    "slab_cut_on_frequency",
-    "slab_mode_shape_large_kx",
     "rail_impedance_first_mode",
     "rail_impedance_first_mode_as_printed",
     "uncoupled_rail_dispersion",
@@ -69,8 +64,6 @@ __all__ = [
     "integrated_spectrum_light_damping_total",
     "damping_to_coupling_ratio",
     "light_damping_valid",
-    "rail_wavenumber_integral",
-    "rail_wavenumber_integral_unsquared",
     "nonresonant_integrand",
     "nonresonant_integrated_spectrum_chained",
     "nonresonant_integrated_spectrum_eq_2_36",
@@ -83,8 +76,6 @@ __all__ = [
     "nonresonant_integrated_spectrum_eq_2_54_as_printed",
     "nonresonant_integrated_spectrum_eq_2_55",
     "nonresonant_integrated_spectrum_eq_2_55_as_printed",
-    "force_transmissibility_eq_4_1",
-    "force_transmissibility_eq_4_1_as_printed",
     "coincidence_frequency",
 ]
 
@@ -121,54 +112,6 @@ class DerivedParameters(NamedTuple):
     omega_or: float
     omega_os: float
     beta: float
-
-
-def rail_wavenumber_parameter(fastener_stiffness, bending_stiffness):
-    r"""Rail parameter :math:`\kappa_1 = K_r / (E_r I_r)`, eq. 2.2d of [1].
-
-    Parameters
-    ----------
-    fastener_stiffness : array_like
-        :math:`K_r`, fastener stiffness per unit length of rail [N/m^2].
-    bending_stiffness : array_like
-        :math:`E_r I_r` [N m^2].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`\kappa_1` [m^-4].
-
-    Examples
-    --------
-    >>> float(rail_wavenumber_parameter(4.0e7, 4.0e6))
-    10.0
-    """
-    return np.asarray(fastener_stiffness, dtype=float) / np.asarray(bending_stiffness, dtype=float)
-
-
-def rail_resonance_frequency(fastener_stiffness, mass_per_length):
-    r"""Rigid-body resonance of the rail on its fasteners, eq. 2.2c of [1].
-
-    :math:`\omega_{or} = \sqrt{K_r/\rho_r}`.
-
-    Parameters
-    ----------
-    fastener_stiffness : array_like
-        :math:`K_r` [N/m^2].
-    mass_per_length : array_like
-        :math:`\rho_r` [kg/m].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`\omega_{or}` [rad/s].
-
-    Examples
-    --------
-    >>> float(rail_resonance_frequency(4.0e6, 100.0))
-    200.0
-    """
-    return np.sqrt(np.asarray(fastener_stiffness, dtype=float) / np.asarray(mass_per_length, dtype=float))
 
 
 def slab_resonance_frequency(support_stiffness, mass_per_area):
@@ -299,10 +242,10 @@ def derived_parameters(rail: RailParameters, slab: SlabParameters) -> DerivedPar
         :math:`\\omega_{or}` [rad/s] (eq. 2.2c), :math:`\\omega_{os}` [rad/s]
         (eq. 2.5b), :math:`\\beta` [-] (eq. 2.13b).
     """
-    omega_or = float(rail_resonance_frequency(rail.fastener_stiffness, rail.mass_per_length))
+    omega_or = rail_model.natural_frequency(rail)
     omega_os = float(slab_resonance_frequency(slab.support_stiffness, slab.mass_per_area))
     return DerivedParameters(
-        kappa1=float(rail_wavenumber_parameter(rail.fastener_stiffness, rail.bending_stiffness)),
+        kappa1=rail_model.kappa1(rail),
         # eq. 2.5c in its Appendix A form (identical; also defined for K_s = 0)
         kappa2=float(slab_wavenumber_parameter_appendix_a(slab.mass_per_area, omega_or,
                                                           slab.bending_stiffness)),
@@ -365,39 +308,6 @@ def coupling_separation_as_printed(kappa1, kappa2, beta, psi=1.0):
     return 2.0 * np.sqrt(np.asarray(kappa1) * np.asarray(kappa2)) * np.asarray(beta) * np.asarray(psi)
 
 
-# ---------------------------------------------------------------------------
-# Uncoupled dispersion relations
-# ---------------------------------------------------------------------------
-
-
-def rail_free_wavenumber4(omega, omega_or, kappa1):
-    r"""Fourth power of the free rail wavenumber, eq. 2.2b of [1].
-
-    :math:`k_r^4 = \kappa_1[(\omega/\omega_{or})^2 - 1]`; negative below
-    :math:`\omega_{or}` (no propagating rail waves).
-
-    Parameters
-    ----------
-    omega : array_like
-        Angular frequency [rad/s].
-    omega_or : array_like
-        [rad/s].
-    kappa1 : array_like
-        [m^-4].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`k_r^4` [m^-4].
-
-    Examples
-    --------
-    >>> float(rail_free_wavenumber4(200.0, 100.0, 2.0))
-    6.0
-    """
-    return np.asarray(kappa1, dtype=float) * ((np.asarray(omega, dtype=float) / omega_or) ** 2 - 1.0)
-
-
 def slab_alpha4(omega, omega_os, omega_or, kappa2):
     r"""Slab frequency parameter :math:`\alpha^4`, eq. 2.5a of [1].
 
@@ -430,148 +340,6 @@ def slab_alpha4(omega, omega_os, omega_or, kappa2):
     return (omega_os / omega_or) ** 2 * np.asarray(kappa2, dtype=float) * ((omega / omega_os) ** 2 - 1.0)
 
 
-def slab_cross_wavenumber(kx, n, width):
-    r"""Cross-mode wavenumber :math:`\gamma_n(k_x)` of the free-edge slab, eq. 2.4 of [1].
-
-    .. math:: \gamma_1 = 0, \qquad
-              \gamma_n = \frac{n\pi}{L}\left[\left(1 - \frac{1}{2n}\right)^4
-              + 2\left(\frac{k_x L}{n\pi}\right)^2\right]^{1/4}, \quad n > 1
-
-    Stated in [1] to be within 2 % for the Appendix A parameters. (The report
-    numbers the translation mode ``n = 1`` and the elastic modes ``n >= 2``;
-    the rigid rocking mode is not in its list.)
-
-    Parameters
-    ----------
-    kx : array_like
-        Wavenumber along the track [rad/m].
-    n : int
-        Mode number (1, 2, ...).
-    width : float
-        Slab width :math:`L` [m].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`\gamma_n` [rad/m].
-
-    Examples
-    --------
-    >>> round(float(slab_cross_wavenumber(0.0, 2, 1.0)), 6)  # 1.5 pi
-    4.712389
-    """
-    kx = np.asarray(kx, dtype=float)
-    if n < 1:
-        raise ValueError("mode number n must be >= 1")
-    if n == 1:
-        return np.zeros_like(kx)
-    m = n * np.pi / width
-    return m * ((1.0 - 0.5 / n) ** 4 + 2.0 * (kx / m) ** 2) ** 0.25
-
-
-def slab_alpha_times_width(kx, n, width):
-    r"""Slab dispersion relation :math:`\alpha L` as a function of :math:`k_x`, eq. 2.4 of [1].
-
-    :math:`\alpha L = (k_x L)[1 + (\gamma_n/k_x)^4]^{1/4}`, i.e.
-    :math:`\alpha^4 = k_x^4 + \gamma_n^4` (eq. B.5), evaluated in that
-    (regular at :math:`k_x = 0`) form.
-
-    Parameters
-    ----------
-    kx : array_like
-        [rad/m].
-    n : int
-        Mode number.
-    width : float
-        :math:`L` [m].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`\alpha L` [-].
-
-    Examples
-    --------
-    >>> float(slab_alpha_times_width(2.0, 1, 3.0))
-    6.0
-    """
-    kx = np.asarray(kx, dtype=float)
-    return width * (kx**4 + slab_cross_wavenumber(kx, n, width) ** 4) ** 0.25
-
-
-def slab_cut_on_frequency(n, width, omega_os, omega_or, kappa2):
-    r"""Cut-on (cutoff) frequency of slab cross-mode ``n``, eq. 2.6 of [1].
-
-    .. math:: \frac{\omega_{ns}^2}{\omega_{os}^2} = 1 + \frac{\omega_{or}^2}{\omega_{os}^2}
-              \frac{1}{\kappa_2}\left(\frac{\pi}{L}(n - \tfrac12)\right)^4, \quad n > 1
-
-    and :math:`\omega_{1s} = \omega_{os}`. Identical to :math:`\alpha^4 = \gamma_n^4(0)`
-    with eqs. 2.4 and 2.5a.
-
-    Parameters
-    ----------
-    n : int
-        Mode number.
-    width : float
-        :math:`L` [m].
-    omega_os, omega_or : float
-        [rad/s].
-    kappa2 : float
-        [m^-4].
-
-    Returns
-    -------
-    float
-        :math:`\omega_{ns}` [rad/s].
-
-    Examples
-    --------
-    >>> float(slab_cut_on_frequency(1, 3.0, 60.0, 600.0, 0.5))
-    60.0
-    """
-    if n < 1:
-        raise ValueError("mode number n must be >= 1")
-    extra = 0.0 if n == 1 else (omega_or / omega_os) ** 2 / kappa2 * (np.pi / width * (n - 0.5)) ** 4
-    return float(omega_os * np.sqrt(1.0 + extra))
-
-
-def slab_mode_shape_large_kx(y, n, width, normalization="edge"):
-    r"""Large-:math:`k_x` limit of the slab cross-mode shape, eq. 2.7 of [1].
-
-    :math:`\psi_n \approx -\cos(n\pi y/L)`, ``n = 2, 3, ...``.
-
-    As printed this is normalised to -1 at the free edge (as Figs. 2.4/2.5),
-    and then :math:`\int_0^L\psi_n^2 dy = L/2`, not the norm :math:`L` of
-    eq. 2.8b used by every other formula of [1]; ``normalization="unit"``
-    returns :math:`-\sqrt2\cos(n\pi y/L)`, which has the eq. 2.8b norm.
-
-    Parameters
-    ----------
-    y : array_like
-        Cross-track coordinate, :math:`0 \le y \le L` [m].
-    n : int
-        Mode number, >= 2.
-    width : float
-        :math:`L` [m].
-    normalization : {"edge", "unit"}
-        "edge" (as printed) or "unit" (eq. 2.8b).
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`\psi_n(y)` [-].
-
-    Examples
-    --------
-    >>> float(slab_mode_shape_large_kx(0.0, 2, 3.0))
-    -1.0
-    """
-    if n < 2:
-        raise ValueError("eq. 2.7 applies to n >= 2")
-    scale = {"edge": 1.0, "unit": np.sqrt(2.0)}[normalization]
-    return -scale * np.cos(n * np.pi * np.asarray(y, dtype=float) / width)
-
-
 # ---------------------------------------------------------------------------
 # Rail driving-point impedance, first-mode interaction (eq. 2.18/2.19)
 # ---------------------------------------------------------------------------
@@ -585,7 +353,7 @@ def _branch_factor(x4):
 def _impedance_2_18(omega, rail, slab, psi1, small_root):
     p = derived_parameters(rail, slab)
     omega = np.asarray(omega, dtype=float)
-    kr4 = rail_free_wavenumber4(omega, p.omega_or, p.kappa1)
+    kr4 = rail_model.free_wavenumber4(rail, omega)
     a4 = slab_alpha4(omega, p.omega_os, p.omega_or, p.kappa2)
     cb = p.kappa2 * p.beta * psi1**2
     lam_big = kr4 - a4 + cb  # the "Lambda" of eq. C.11
@@ -726,7 +494,7 @@ def uncoupled_slab_dispersion(kx, n, width, kappa2, omega_os, omega_or):
     0.51
     """
     kx = np.asarray(kx, dtype=float)
-    g4 = slab_cross_wavenumber(kx, n, width) ** 4
+    g4 = cross_wavenumber(kx, n, width) ** 4
     return (kx**4 + g4 + kappa2 * (omega_os / omega_or) ** 2) / kappa2
 
 
@@ -846,8 +614,7 @@ def _slab_branch_kx(omega, n, width, omega_os, omega_or, kappa2):
     if n == 1:
         k4 = np.where(a4 > 0.0, a4, np.nan)
         return k4**0.25, None
-    m2 = (n * np.pi / width) ** 2
-    c4 = (np.pi * (2 * n - 1) / (2.0 * width)) ** 4
+    c4, m2 = cross_wavenumber4_coefficients(n, width)
     a = np.sqrt(np.maximum(m2**2 - c4 + a4, 0.0))  # the "alpha" of eq. 2.31c
     k2 = np.where(a - m2 > 0.0, a - m2, np.nan)
     return np.sqrt(k2), a
@@ -957,7 +724,7 @@ def integrated_spectrum_light_damping(omega, rail: RailParameters, slab: SlabPar
 
     with np.errstate(divide="ignore", invalid="ignore"):
         # rail branch: k^4 = kr^4, Lambda_r = Omega
-        kr4 = rail_free_wavenumber4(omega, p.omega_or, p.kappa1)
+        kr4 = rail_model.free_wavenumber4(rail, omega)
         k_r = np.where(kr4 >= 0.0, kr4, np.nan) ** 0.25
         lam_s = uncoupled_slab_dispersion(k_r, n, width, p.kappa2, p.omega_os, p.omega_or)
         tau = coupling_tau(big_omega, lam_s, p.beta, psi)
@@ -1063,70 +830,9 @@ def _int_product_of_poles(poles):
     return total
 
 
-def rail_wavenumber_integral(kappa1, loss_factor):
-    r"""Exact rail integral of eq. 2.36/2.57 of [1], :math:`\frac1{2\pi}\int dk_x\,[(1 + k_x^4/\kappa_1)^2 + \delta_r^2]^{-1}`.
-
-    Closed form (partial fractions in :math:`k_x^4`):
-
-    .. math:: \frac{1}{2\pi}\int_{-\infty}^{\infty}\frac{dk_x}{(1+k_x^4/\kappa_1)^2+\delta_r^2}
-              = \left(\frac{\kappa_1}{64}\right)^{1/4}
-                \frac{\operatorname{Im}[(1 - j\delta_r)^{-3/4}]}{\delta_r}
-              \;\xrightarrow{\delta_r\to0}\; \frac34\left(\frac{\kappa_1}{64}\right)^{1/4}
-
-    Eq. 2.39 uses :math:`(\kappa_1/64)^{1/4}`, which is the *unsquared*
-    integral (:func:`rail_wavenumber_integral_unsquared`), 4/3 of the
-    :math:`\delta_r \to 0` value of this one (+1.25 dB).
-
-    Parameters
-    ----------
-    kappa1 : array_like
-        [m^-4].
-    loss_factor : array_like
-        :math:`\delta_r` [-], >= 0.
-
-    Returns
-    -------
-    numpy.ndarray or float
-        [m^-1].
-
-    Examples
-    --------
-    >>> round(float(rail_wavenumber_integral(64.0, 0.0)), 12)
-    0.75
-    """
-    d = np.asarray(loss_factor, dtype=float)
-    base = (np.asarray(kappa1, dtype=float) / 64.0) ** 0.25
-    small = np.abs(d) < 1e-4
-    ds = np.where(small, 1.0, d)
-    exact = np.imag((1.0 - 1j * ds) ** -0.75) / ds
-    series = 0.75 - 0.6015625 * d**2  # Taylor: 3/4 - (3*7*11)/(4^3*3!) d^2 + O(d^4)
-    return base * np.where(small, series, exact)
-
-
-def rail_wavenumber_integral_unsquared(kappa1):
-    r"""The factor :math:`(\kappa_1/64)^{1/4}` of eq. 2.39/2.54/2.58 of [1].
-
-    It equals :math:`\frac{1}{2\pi}\int_{-\infty}^{\infty} dk_x/(1 + k_x^4/\kappa_1)`
-    :math:`= \frac{1}{2\pi}\,\pi\kappa_1^{1/4}/\sqrt2`, i.e. the integral of
-    eq. 2.38 *without* its square. Also :math:`1/4.5` ft^-1 for RE 100 rail
-    at :math:`f_{or} = 200` Hz (eq. 2.55).
-
-    Parameters
-    ----------
-    kappa1 : array_like
-        [m^-4].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        [m^-1].
-
-    Examples
-    --------
-    >>> float(rail_wavenumber_integral_unsquared(64.0))
-    1.0
-    """
-    return (np.asarray(kappa1, dtype=float) / 64.0) ** 0.25
+def _published_rail_integral(kappa1):
+    # the (kappa1/64)^(1/4) of eq. 2.39/2.54 (the unsquared integral; see rail.rail_wavenumber_integral)
+    return rail_model.rail_wavenumber_integral(kappa1, form="published")
 
 
 def nonresonant_integrand(kx, omega, rail: RailParameters, slab: SlabParameters):
@@ -1259,7 +965,7 @@ def nonresonant_integrated_spectrum_eq_2_39(omega, rail: RailParameters, slab: S
     :math:`\delta_r < 1` (:func:`nonresonant_valid`). Note the factor
     :math:`(\kappa_1/64)^{1/4}` is the unsquared rail integral; the squared
     integral of eq. 2.38 gives :math:`\frac34(\kappa_1/64)^{1/4}` for
-    :math:`\delta_r \to 0` (:func:`rail_wavenumber_integral`), so eq. 2.39
+    :math:`\delta_r \to 0` (:func:`reportgen.models.rail.rail_wavenumber_integral`), so eq. 2.39
     lies 4/3 (1.25 dB) above the :math:`\delta_s \to 0`, :math:`\delta_r \to 0`
     limit of eq. 2.36. Kept as published apart from :math:`1/L`.
 
@@ -1292,7 +998,7 @@ def nonresonant_integrated_spectrum_eq_2_39_as_printed(omega, rail: RailParamete
     p = derived_parameters(rail, slab)
     omega = np.asarray(omega, dtype=float)
     return ((p.omega_os / omega) ** 4 * (1.0 + slab.support_loss_factor**2)
-            * (1.0 + rail.fastener_loss_factor**2) * rail_wavenumber_integral_unsquared(p.kappa1) * slab.width)
+            * (1.0 + rail.fastener_loss_factor**2) * _published_rail_integral(p.kappa1) * slab.width)
 
 
 def nonresonant_valid(omega, rail: RailParameters, slab: SlabParameters):
@@ -1340,7 +1046,7 @@ def integrated_spectrum_high_damping(omega, rail: RailParameters, slab: SlabPara
 
 
 # ---------------------------------------------------------------------------
-# Comparison with the SDOF model: eq. 2.53 - 2.55, eq. 4.1
+# Comparison with the SDOF model: eq. 2.53 - 2.55 (eq. 2.47/4.1: reportgen.models.sdof)
 # ---------------------------------------------------------------------------
 
 
@@ -1406,7 +1112,7 @@ def nonresonant_integrated_spectrum_eq_2_54_as_printed(omega, rail: RailParamete
     p = derived_parameters(rail, slab)
     omega = np.asarray(omega, dtype=float)
     tf2 = (p.omega_os / omega) ** 4 * (1.0 + slab.support_loss_factor**2)  # eq. 2.50 squared
-    return tf2 * (1.0 + rail.fastener_loss_factor**2) * rail_wavenumber_integral_unsquared(p.kappa1) * slab.width
+    return tf2 * (1.0 + rail.fastener_loss_factor**2) * _published_rail_integral(p.kappa1) * slab.width
 
 
 def nonresonant_integrated_spectrum_eq_2_55(omega, rail: RailParameters, slab: SlabParameters):
@@ -1439,50 +1145,6 @@ def nonresonant_integrated_spectrum_eq_2_55_as_printed(omega, rail: RailParamete
     omega = np.asarray(omega, dtype=float)
     tf2 = (p.omega_os / omega) ** 4 * (1.0 + slab.support_loss_factor**2)
     return tf2 * (1.0 + rail.fastener_loss_factor**2) * (slab.width / FOOT) / 4.5
-
-
-def force_transmissibility_eq_4_1(frequency, resonance_frequency, loss_factor):
-    r"""SDOF force transmissibility of §4, eq. 4.1 of [1] with its square root restored.
-
-    .. math:: T_F(f) = \frac{(1+\delta_s^2)^{1/2}}{[(f^2/f_{os}^2 - 1)^2 + \delta_s^2]^{1/2}}
-
-    i.e. eq. 2.47, which the text says eq. 4.1 is "identical to".
-
-    Parameters
-    ----------
-    frequency : array_like
-        [Hz].
-    resonance_frequency : array_like
-        :math:`f_{os}` [Hz].
-    loss_factor : array_like
-        :math:`\delta_s` [-].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        [-].
-
-    Examples
-    --------
-    >>> round(float(force_transmissibility_eq_4_1(10.0, 10.0, 0.1)), 6)
-    10.049876
-    """
-    r2 = (np.asarray(frequency, dtype=float) / np.asarray(resonance_frequency, dtype=float)) ** 2
-    d2 = np.asarray(loss_factor, dtype=float) ** 2
-    return np.sqrt((1.0 + d2) / ((r2 - 1.0) ** 2 + d2))
-
-
-def force_transmissibility_eq_4_1_as_printed(frequency, resonance_frequency, loss_factor):
-    r"""Eq. 4.1 of [1] as printed, :math:`(1+\delta_s^2)^{1/2}/[(f^2/f_{os}^2-1)^2+\delta_s^2]`; for comparison.
-
-    Examples
-    --------
-    >>> round(float(force_transmissibility_eq_4_1_as_printed(10.0, 10.0, 0.1)), 4)
-    100.4988
-    """
-    r2 = (np.asarray(frequency, dtype=float) / np.asarray(resonance_frequency, dtype=float)) ** 2
-    d2 = np.asarray(loss_factor, dtype=float) ** 2
-    return np.sqrt(1.0 + d2) / ((r2 - 1.0) ** 2 + d2)
 
 
 # ---------------------------------------------------------------------------
@@ -1529,11 +1191,7 @@ def coincidence_frequency(rail: RailParameters, slab: SlabParameters, n=1):
     """
     p = derived_parameters(rail, slab)
     eps = (p.omega_os / p.omega_or) ** 2
-    if n == 1:
-        m2, cn = 0.0, 0.0
-    else:
-        m2 = (n * np.pi / slab.width) ** 2
-        cn = (np.pi * (2 * n - 1) / (2.0 * slab.width)) ** 4
+    cn, m2 = cross_wavenumber4_coefficients(n, slab.width)
     qa = 1.0 - p.kappa2 / p.kappa1
     qb = 2.0 * m2
     qc = cn - p.kappa2 * (1.0 - eps)

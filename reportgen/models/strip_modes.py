@@ -43,11 +43,11 @@ Public API
     ``StripModes(slab, n_elements=24)``; methods :meth:`~StripModes.solve`
     (one or many :math:`k_x`), :meth:`~StripModes.gamma4`,
     :meth:`~StripModes.psi_at`, :meth:`~StripModes.cut_on_frequencies`.
-:func:`gamma_eq_2_4`, :func:`alpha_eq_2_4`, :func:`cut_on_eq_2_6`,
-:func:`psi_large_kx_eq_2_7`
-    The 1975 closed-form approximations, for comparison.
 :func:`cut_on_frequencies`
     Exact cut-on :math:`\\omega_{ns}^2 = (D\\gamma_n^4(0) + K_s)/\\rho_s`.
+
+The 1975 closed-form approximations of these modes (eq. 2.4, 2.6, 2.7) are in
+:mod:`reportgen.models.cross_modes_1975`.
 
 References
 ----------
@@ -66,10 +66,6 @@ from reportgen.models.parameters import SlabParameters
 __all__ = [
     "StripModes",
     "StripModeSet",
-    "gamma_eq_2_4",
-    "alpha_eq_2_4",
-    "cut_on_eq_2_6",
-    "psi_large_kx_eq_2_7",
     "cut_on_frequencies",
 ]
 
@@ -288,60 +284,3 @@ def cut_on_frequencies(slab: SlabParameters, gamma4_at_zero):
     """
     g4 = np.maximum(np.asarray(gamma4_at_zero, dtype=float), 0.0)
     return np.sqrt((slab.bending_stiffness * g4 + slab.support_stiffness) / slab.mass_per_area)
-
-
-def gamma_eq_2_4(n, kx, width):
-    """1975 approximation of :math:`\\gamma_n` (eq. 2.4) [m^-1].
-
-    Parameters
-    ----------
-    n : int or array_like
-        Report mode number ``n = 1, 2, ...`` (``n = 1`` translation; the report
-        has no rocking mode: report ``n >= 2`` is :class:`StripModes` index ``n``).
-    kx : float or array_like
-        [rad/m].
-    width : float
-        :math:`L` [m].
-
-    Returns
-    -------
-    ndarray
-        :math:`\\gamma_n` [m^-1]; 0 for ``n = 1``.
-
-    Examples
-    --------
-    >>> print(np.round(gamma_eq_2_4(2, 0.0, 1.0), 6))  # 1.5*pi
-    4.712389
-    """
-    n = np.asarray(n, dtype=float)
-    kx = np.asarray(kx, dtype=float)
-    npi = n * np.pi / width
-    g = npi * ((1 - 1 / (2 * n)) ** 4 + 2 * (kx / npi) ** 2) ** 0.25
-    return np.where(n == 1, 0.0, g)
-
-
-def alpha_eq_2_4(n, kx, width):
-    """1975 approximate dispersion :math:`\\alpha_n = (k_x^4+\\gamma_n^4)^{1/4}` (eq. 2.4) [m^-1]."""
-    return (np.asarray(kx, dtype=float) ** 4 + gamma_eq_2_4(n, kx, width) ** 4) ** 0.25
-
-
-def cut_on_eq_2_6(n, slab: SlabParameters):
-    """1975 approximate cut-on frequencies :math:`\\omega_{ns}` (eq. 2.6) [rad/s].
-
-    :math:`\\omega_{ns}^2 = \\omega_{os}^2 + (D/\\rho_s)(\\pi(n-1/2)/L)^4` for
-    ``n > 1``, :math:`\\omega_{os}^2` for ``n = 1`` (eq. 2.6 with eq. 2.5c
-    substituted).
-    """
-    n = np.asarray(n, dtype=float)
-    g4 = np.where(n == 1, 0.0, (np.pi * (n - 0.5) / slab.width) ** 4)
-    return np.sqrt((slab.support_stiffness + slab.bending_stiffness * g4) / slab.mass_per_area)
-
-
-def psi_large_kx_eq_2_7(n, y, width):
-    """Large-wavenumber limit of the mode shapes, :math:`-\\cos(n\\pi y/L)` (eq. 2.7) [-].
-
-    Valid for ``n >= 2`` in report numbering (and, in this module's numbering,
-    also for the rocking mode ``j = 1``); normalised so :math:`\\int\\psi^2 = L/2`
-    as printed (multiply by :math:`\\sqrt2` for eq. 2.8b).
-    """
-    return -np.cos(np.asarray(n)[..., None] * np.pi * np.asarray(y) / width)

@@ -29,7 +29,7 @@ removing OCR damage); the known errata are listed in
   :math:`(1/2\pi)\int dk/(1+k^4/\kappa_1)`, the integral of the *first* power;
   the integrand of eq. 2.57 (:math:`\delta_r \to 0`) is the *square*, whose
   integral is :math:`3/4` of it: :math:`3\kappa_1^{1/4}/(8\sqrt2)`
-  (:func:`rail_wavenumber_integral`, with the exact closed form for any
+  (:func:`reportgen.models.rail.rail_wavenumber_integral`, with the exact closed form for any
   :math:`\delta_r`);
 * eq. 2.58 drops the :math:`(1+\delta_r^2)` of eq. 2.57;
 * :math:`\Pi_F/S_q` of eqs. 2.57–2.59 is dimensionless, but by its definition
@@ -53,28 +53,23 @@ from __future__ import annotations
 
 import numpy as np
 
+from reportgen.models import rail as rail_model
 from reportgen.models.parameters import RailParameters, SlabParameters
+from reportgen.models.strip_modes import cut_on_frequencies
 
 __all__ = [
     "tie_mass",
     "smeared_tie_parameters",
     "free_free_beam_roots",
-    "gamma_eq_2_4",
     "cross_mode_wavenumbers",
     "cross_mode_shapes",
-    "cross_mode_frequencies",
     "tie_cross_modes",
-    "kappa_1",
-    "rail_wavenumber_integral",
     "eq_2_56_force_spectrum",
     "eq_2_57_integrated_spectrum",
     "eq_2_58_integrated_spectrum",
     "eq_2_59_integrated_spectrum",
     "eq_2_59_second_factor",
 ]
-
-_SQRT2 = np.sqrt(2.0)
-
 
 # ---------------------------------------------------------------------------
 # Tie description -> smeared plate
@@ -215,34 +210,6 @@ def free_free_beam_roots(n):
     return x
 
 
-def gamma_eq_2_4(n, width):
-    r"""Cross-mode wavenumber of eq. 2.4 of [1]_ at :math:`k_x = 0`.
-
-    :math:`\gamma_1 = 0`, :math:`\gamma_n = (n - 1/2)\pi/L` for :math:`n > 1`:
-    the 1975 approximation of the free–free beam roots (4.712 for 4.730,
-    7.854 for 7.853, ...). The rocking mode is not in this sequence.
-
-    Parameters
-    ----------
-    n : array_like of int
-        1975 mode number (1 = translation).
-    width : float
-        :math:`L` [m].
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`\gamma_n` [1/m].
-
-    Examples
-    --------
-    >>> np.round(gamma_eq_2_4(np.array([1, 2, 3]), 1.0), 4).tolist()
-    [0.0, 4.7124, 7.854]
-    """
-    n = np.asarray(n)
-    return np.where(n > 1, (n - 0.5) * np.pi / width, 0.0)
-
-
 def cross_mode_wavenumbers(width, n_elastic, include_rocking=True):
     r"""Cross-mode wavenumbers :math:`\gamma` at :math:`k_x = 0` (§2.10 of [1]_).
 
@@ -329,42 +296,6 @@ def cross_mode_shapes(y, width, n_elastic, include_rocking=True):
     return np.stack(shapes)
 
 
-def cross_mode_frequencies(mass_per_area, bending_stiffness, support_stiffness,
-                           gamma):
-    r"""Cross-mode resonances of the floating ties, :math:`k_x = 0`.
-
-    .. math::
-
-        \omega_n^2 = \frac{D_y\gamma_n^4 + K_s}{\rho_s}
-        = \omega_{os}^2\left(1 + \frac{D_y}{K_s}\gamma_n^4\right)
-
-    (eqs. 2.4–2.6 of [1]_ at :math:`k_x = 0`; the denominator of eq. 2.56).
-
-    Parameters
-    ----------
-    mass_per_area : float
-        :math:`\rho_s` [kg/m^2].
-    bending_stiffness : float
-        :math:`D_y` [N m].
-    support_stiffness : float
-        :math:`K_s` [N/m^3].
-    gamma : array_like
-        :math:`\gamma_n` [1/m].
-
-    Returns
-    -------
-    numpy.ndarray
-        :math:`\omega_n` [rad/s].
-
-    Examples
-    --------
-    >>> np.round(cross_mode_frequencies(1.0, 1.0, 4.0, [0.0, 2.0]), 6).tolist()
-    [2.0, 4.472136]
-    """
-    g = np.asarray(gamma, dtype=float)
-    return np.sqrt((bending_stiffness * g**4 + support_stiffness) / mass_per_area)
-
-
 def tie_cross_modes(ties, n_elastic=3, include_rocking=True):
     r"""Cross-modes of smeared ties at :math:`k_x = 0` (§2.10 of [1]_).
 
@@ -391,8 +322,7 @@ def tie_cross_modes(ties, n_elastic=3, include_rocking=True):
     gamma = cross_mode_wavenumbers(ties.width, n_elastic, include_rocking)
     psi = cross_mode_shapes(ties.rail_position, ties.width, n_elastic,
                             include_rocking)
-    omega = cross_mode_frequencies(ties.mass_per_area, ties.bending_stiffness,
-                                   ties.support_stiffness, gamma)
+    omega = cut_on_frequencies(ties, gamma**4)
     return {"gamma": gamma, "psi_y0": psi, "omega": omega,
             "frequency": omega / (2.0 * np.pi)}
 
@@ -400,82 +330,6 @@ def tie_cross_modes(ties, n_elastic=3, include_rocking=True):
 # ---------------------------------------------------------------------------
 # Eqs. 2.56 - 2.59
 # ---------------------------------------------------------------------------
-
-
-def kappa_1(rail):
-    r"""Rail parameter :math:`\kappa_1 = K_r/E_rI_r`, eq. 2.2d of [1]_.
-
-    Parameters
-    ----------
-    rail : RailParameters
-
-    Returns
-    -------
-    float
-        :math:`\kappa_1` [1/m^4].
-
-    Examples
-    --------
-    >>> kappa_1(RailParameters(50.0, 2.0, 8.0, 0.2))
-    4.0
-    """
-    return rail.fastener_stiffness / rail.bending_stiffness
-
-
-def rail_wavenumber_integral(kappa1, delta_r=0.0, form="exact"):
-    r"""The wavenumber integral of eq. 2.57 of [1]_ and its approximations.
-
-    .. math::
-
-        I = \frac{1}{2\pi}\int_{-\infty}^{\infty}
-        \frac{dk_x}{(1 + k_x^4/\kappa_1)^2 + \delta_r^2}
-        = \frac{\kappa_1^{1/4}}{2\sqrt2}\,
-        \frac{\sin(\tfrac34\arctan\delta_r)}{\delta_r(1+\delta_r^2)^{3/8}}
-
-    (exact, by partial fractions in :math:`1 + u^4 \mp j\delta_r` and
-    :math:`\int du/(c + u^4) = \pi/(\sqrt2 c^{3/4})`, valid for every
-    :math:`\delta_r \ge 0`).
-
-    Parameters
-    ----------
-    kappa1 : array_like
-        :math:`\kappa_1` [1/m^4].
-    delta_r : array_like, default 0
-        Fastener loss factor [-].
-    form : {"exact", "delta0", "published"}
-        ``"exact"``: the closed form above. ``"delta0"``: its
-        :math:`\delta_r \to 0` limit (eq. 2.38 correctly integrated),
-        :math:`3\kappa_1^{1/4}/(8\sqrt2)`. ``"published"``:
-        :math:`(\kappa_1/64)^{1/4} = \kappa_1^{1/4}/(2\sqrt2)` of eqs. 2.39,
-        2.54, 2.58, 2.59, which is :math:`4/3` of the ``"delta0"`` value.
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`I` [1/m].
-
-    Examples
-    --------
-    >>> round(float(rail_wavenumber_integral(1.0, form="published")), 12)
-    0.353553390593
-    >>> round(float(rail_wavenumber_integral(1.0, form="delta0")), 12)
-    0.265165042945
-    >>> round(float(rail_wavenumber_integral(1.0, 0.2)), 12)
-    0.256949943442
-    """
-    k4 = np.asarray(kappa1, dtype=float) ** 0.25
-    d = np.asarray(delta_r, dtype=float)
-    if form == "published":
-        return (np.asarray(kappa1, dtype=float) / 64.0) ** 0.25 + 0.0 * d
-    if form == "delta0":
-        return 3.0 * k4 / (8.0 * _SQRT2) + 0.0 * d
-    if form != "exact":
-        raise ValueError("form must be 'exact', 'delta0' or 'published'")
-    safe = np.where(d > 0.0, d, 1.0)
-    ratio = np.where(d > 0.0,
-                     np.sin(0.75 * np.arctan(safe)) / (safe * (1.0 + safe**2) ** 0.375),
-                     0.75)
-    return k4 / (2.0 * _SQRT2) * ratio
 
 
 def _tie_denominator(omega, ties, gamma):
@@ -551,7 +405,7 @@ def eq_2_57_integrated_spectrum(omega, rail, ties, gamma, psi_y0):
         {(1 - \omega^2/\omega_{os}^2 + \frac{D_y}{K_s}\gamma_n^4)^2 + \delta_s^2}
         \cdot\frac{1}{2\pi}\int\frac{dk_x}{(1+k_x^4/\kappa_1)^2+\delta_r^2}
 
-    with the integral evaluated exactly (:func:`rail_wavenumber_integral`).
+    with the integral evaluated exactly (:func:`reportgen.models.rail.rail_wavenumber_integral`).
     As printed: dimensionless, :math:`L^2` times the consistent
     :math:`\Pi_F/S_q` [1/m^2] (module notes).
 
@@ -576,7 +430,7 @@ def eq_2_57_integrated_spectrum(omega, rail, ties, gamma, psi_y0):
     >>> round(float(eq_2_57_integrated_spectrum(0.0, r, t, [0.0], [1.0])), 12)
     0.991285559476
     """
-    integral = rail_wavenumber_integral(kappa_1(rail), rail.fastener_loss_factor)
+    integral = rail_model.rail_wavenumber_integral(rail_model.kappa1(rail), rail.fastener_loss_factor)
     num = ((1.0 + ties.support_loss_factor**2) * (1.0 + rail.fastener_loss_factor**2)
            * ties.width * np.asarray(psi_y0, dtype=float) ** 2)
     return np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1) * integral
@@ -620,7 +474,7 @@ def eq_2_58_integrated_spectrum(omega, rail, ties, gamma, psi_y0, form="publishe
         return eq_2_57_integrated_spectrum(omega, rail, ties, gamma, psi_y0)
     if form != "published":
         raise ValueError("form must be 'published' or 'corrected'")
-    factor = rail_wavenumber_integral(kappa_1(rail), form="published")
+    factor = rail_model.rail_wavenumber_integral(rail_model.kappa1(rail), form="published")
     num = ((1.0 + ties.support_loss_factor**2) * ties.width
            * np.asarray(psi_y0, dtype=float) ** 2 * factor)
     return np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1)
@@ -646,7 +500,7 @@ def eq_2_59_second_factor(width, kappa1, form="published"):
     form : {"published", "delta0"}
         Factor :math:`(\kappa_1/64)^{1/4}` or the correct
         :math:`3\kappa_1^{1/4}/(8\sqrt2)` (see
-        :func:`rail_wavenumber_integral`).
+        :func:`reportgen.models.rail.rail_wavenumber_integral`).
 
     Returns
     -------
@@ -663,7 +517,7 @@ def eq_2_59_second_factor(width, kappa1, form="published"):
     >>> round(float(eq_2_59_second_factor(10 * ft, 0.041 / ft**4, "delta0")), 4)
     1.1932
     """
-    return np.asarray(width, dtype=float) * rail_wavenumber_integral(kappa1, form=form)
+    return np.asarray(width, dtype=float) * rail_model.rail_wavenumber_integral(kappa1, form=form)
 
 
 def eq_2_59_integrated_spectrum(omega, omega_os, delta_s, width, kappa1,

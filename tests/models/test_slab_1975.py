@@ -12,6 +12,8 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
+from reportgen.models import rail as rl
+from reportgen.models import sdof
 from reportgen.models import slab_1975 as m
 from reportgen.models.parameters import RailParameters, SlabParameters
 
@@ -37,7 +39,7 @@ def test_kappa1_from_appendix_a_primary_inputs():
     rho_r = 34.0 / G_FT  # slug/ft
     ei = 4.32e9 * 2.363e-3  # lbf ft^2 (Appendix A prints 1.02e7)
     k_r = rho_r * (10 * 62.8) ** 2
-    kappa1 = float(m.rail_wavenumber_parameter(k_r, ei))
+    kappa1 = float(rl.kappa1(RailParameters(rho_r, ei, k_r, 0.0)))
     # 0.04083: 0.4 % below the printed .0410 (omega_or = 628 vs K_r rounding); 1 % tolerance
     assert rel(kappa1, 0.0410) < 0.01
     assert rel(ei, 1.02e7) < 0.001
@@ -105,35 +107,6 @@ def test_coupling_separation_is_min_root_separation_of_c10c():
 # ---------------------------------------------------------------------------
 # Dispersion relations 2.4 - 2.7
 # ---------------------------------------------------------------------------
-
-
-def test_cross_wavenumber_and_cut_on(case1):
-    rail, slab = case1
-    p = m.derived_parameters(rail, slab)
-    L = slab.width
-    # eq. 2.4 at kx = 0: gamma_n = (n - 1/2) pi / L (free-free beam: 4.730/L ~ 1.5 pi/L)
-    assert float(m.slab_cross_wavenumber(0.0, 2, L)) == pytest.approx(1.5 * np.pi / L, rel=1e-12)
-    assert float(m.slab_cross_wavenumber(3.0, 1, L)) == 0.0
-    # alpha^4 = kx^4 + gamma^4 (B.5): hand value for n = 2, kx L = 4
-    kx = 4.0 / L
-    g4 = (2 * np.pi / L) ** 4 * (0.75**4 + 2 * (4.0 / (2 * np.pi)) ** 2)
-    assert float(m.slab_alpha_times_width(kx, 2, L)) == pytest.approx((4.0**4 + g4 * L**4) ** 0.25, rel=1e-12)
-    # eq. 2.6 equals the frequency where alpha^4 (eq. 2.5a) = gamma_n^4(0)
-    for n in (2, 3):
-        w = m.slab_cut_on_frequency(n, L, p.omega_os, p.omega_or, p.kappa2)
-        g4 = ((n - 0.5) * np.pi / L) ** 4
-        assert p.kappa2 * (w**2 - p.omega_os**2) / p.omega_or**2 == pytest.approx(g4, rel=1e-12)
-    assert m.slab_cut_on_frequency(1, L, p.omega_os, p.omega_or, p.kappa2) == p.omega_os
-
-
-def test_mode_shape_limit_normalisation():
-    L = 3.0
-    y = np.linspace(0, L, 20001)
-    psi = m.slab_mode_shape_large_kx(y, 2, L)
-    assert psi[0] == -1.0  # normalised to -1 at the free edge, as printed (Figs. 2.4/2.5)
-    # printed shape has norm L/2, not the L of eq. 2.8b; "unit" restores L
-    assert np.trapezoid(psi**2, y) == pytest.approx(L / 2, rel=1e-6)
-    assert np.trapezoid(m.slab_mode_shape_large_kx(y, 3, L, "unit") ** 2, y) == pytest.approx(L, rel=1e-6)
 
 
 def test_group_slowness_matches_numerical_derivative(case1):
@@ -242,14 +215,14 @@ def test_light_damping_branches_and_validity(case1, case2):
 def test_rail_integral_closed_form_vs_quad(delta):
     kappa = 0.0410 / FT**4
     q = quad(lambda k: 1.0 / ((1 + k**4 / kappa) ** 2 + delta**2), -np.inf, np.inf, epsabs=0, epsrel=1e-11)[0]
-    assert float(m.rail_wavenumber_integral(kappa, delta)) == pytest.approx(q / (2 * np.pi), rel=1e-9)
+    assert float(rl.rail_wavenumber_integral(kappa, delta)) == pytest.approx(q / (2 * np.pi), rel=1e-9)
     # closed forms: int dk/(1+k^4/k) = pi k^(1/4)/sqrt2 ; int dk/(1+k^4/k)^2 = 3 pi k^(1/4)/(4 sqrt2)
     q1 = quad(lambda k: 1.0 / (1 + k**4 / kappa), -np.inf, np.inf, epsabs=0, epsrel=1e-11)[0]
     q2 = quad(lambda k: 1.0 / (1 + k**4 / kappa) ** 2, -np.inf, np.inf, epsabs=0, epsrel=1e-11)[0]
     assert q1 == pytest.approx(np.pi * kappa**0.25 / np.sqrt(2), rel=1e-9)
     assert q2 == pytest.approx(3 * np.pi * kappa**0.25 / (4 * np.sqrt(2)), rel=1e-9)
     # (kappa1/64)^(1/4) of eq. 2.39 is (1/2pi) x the UNSQUARED integral
-    assert float(m.rail_wavenumber_integral_unsquared(kappa)) == pytest.approx(q1 / (2 * np.pi), rel=1e-9)
+    assert float(rl.rail_wavenumber_integral(kappa, form="published")) == pytest.approx(q1 / (2 * np.pi), rel=1e-9)
 
 
 def _integrand_2_35(k, w, rail, slab):
@@ -401,8 +374,8 @@ def test_eq_2_55_factor_for_re100_rail():
     rho_r = (100.0 / 3.0) * LB / FT  # kg/m
     ei = 30e6 * LBF / 0.0254**2 * 49.0 * 0.0254**4  # N m^2
     k_r = rho_r * (2 * np.pi * 200.0) ** 2
-    kappa1 = float(m.rail_wavenumber_parameter(k_r, ei))
-    length = 1.0 / float(m.rail_wavenumber_integral_unsquared(kappa1))
+    kappa1 = float(rl.kappa1(RailParameters(rho_r, ei, k_r, 0.0)))
+    length = 1.0 / float(rl.rail_wavenumber_integral(kappa1, form="published"))
     # hand: kappa1 = 0.1603 ft^-4, (kappa1/64)^(-1/4) = 4.47 ft; 1 % from the printed 4.5
     assert length / FT == pytest.approx(4.5, rel=0.01)
     assert m.EQ_2_55_LENGTH == pytest.approx(4.5 * FT)
@@ -422,12 +395,12 @@ def test_eq_2_55_corrected_and_printed(case1):
 
 def test_eq_4_1_restored_square_root():
     f = np.array([1.0, 10.0, 14.142, 40.0])
-    np.testing.assert_allclose(m.force_transmissibility_eq_4_1(f, 10.0, 0.1), _sdof(f, 10.0, 0.1), rtol=1e-12)
+    np.testing.assert_allclose(sdof.transmissibility_solid(f, 10.0, 0.1), _sdof(f, 10.0, 0.1), rtol=1e-12)
     # at resonance: sqrt(1 + d^2)/d restored vs sqrt(1 + d^2)/d^2 printed
-    assert float(m.force_transmissibility_eq_4_1(10.0, 10.0, 0.25)) == pytest.approx(np.sqrt(1.0625) / 0.25)
-    assert float(m.force_transmissibility_eq_4_1_as_printed(10.0, 10.0, 0.25)) == pytest.approx(np.sqrt(1.0625) / 0.0625)
+    assert float(sdof.transmissibility_solid(10.0, 10.0, 0.25)) == pytest.approx(np.sqrt(1.0625) / 0.25)
+    assert float(sdof.transmissibility_eq_4_1_as_printed(10.0, 10.0, 0.25)) == pytest.approx(np.sqrt(1.0625) / 0.0625)
     # high frequency: restored ~ (fos/f)^2 sqrt(1+d^2) (eq. 2.50); printed falls as f^-4
-    assert float(m.force_transmissibility_eq_4_1(1000.0, 10.0, 0.1)) == pytest.approx(1e-4 * np.sqrt(1.01), rel=1e-3)
+    assert float(sdof.transmissibility_solid(1000.0, 10.0, 0.1)) == pytest.approx(1e-4 * np.sqrt(1.01), rel=1e-3)
 
 
 # ---------------------------------------------------------------------------

@@ -3,13 +3,9 @@
 import numpy as np
 import pytest
 
-from reportgen.models.strip_modes import (
-    StripModes,
-    alpha_eq_2_4,
-    cut_on_eq_2_6,
-    cut_on_frequencies,
-    gamma_eq_2_4,
-)
+from reportgen.models.cross_modes_1975 import alpha_times_width, cross_wavenumber, cut_on_frequency
+from reportgen.models.slab_1975 import derived_parameters
+from reportgen.models.strip_modes import StripModes, cut_on_frequencies
 
 # Free-free beam roots of cos x cosh x = 1 (Blevins, Formulas for Natural
 # Frequency and Mode Shape, 1979, Table 8-1: 4.73004074, 7.85320462, 10.9956078).
@@ -113,16 +109,16 @@ def test_eq_2_4_accuracy_measured(case1):
     for n in (1, 2, 3, 4, 5):
         j = 0 if n == 1 else n  # report numbering omits the rocking mode
         sel = kl > 0 if n == 1 else slice(None)
-        err = np.abs(alpha_eq_2_4(n, kl[sel] / L, L) / ms.lam[sel, j] ** 0.25 - 1)
+        err = np.abs(alpha_times_width(kl[sel] / L, n, L) / L / ms.lam[sel, j] ** 0.25 - 1)
         worst = max(worst, err.max())
         if n >= 2:
-            ge = np.abs(gamma_eq_2_4(n, kl / L, L) / ms.gamma4[:, j] ** 0.25 - 1)
+            ge = np.abs(cross_wavenumber(kl / L, n, L) / ms.gamma4[:, j] ** 0.25 - 1)
             assert ge.max() < 0.0150
     assert 0.0130 < worst < 0.0140
 
 
 def test_cut_on_frequencies(case1):
-    _, slab = case1
+    rail, slab = case1
     sm = StripModes(slab, n_elements=48)
     w = sm.cut_on_frequencies()
     omega_os = np.sqrt(slab.support_stiffness / slab.mass_per_area)
@@ -132,7 +128,8 @@ def test_cut_on_frequencies(case1):
     np.testing.assert_allclose(w[2], w2, rtol=1e-6)
     np.testing.assert_allclose(cut_on_frequencies(slab, [0.0]), omega_os)
     # eq. 2.6 (n=2 uses (1.5 pi)^4 instead of 4.7300^4): measured -0.74 % at n = 2
-    e26 = cut_on_eq_2_6(np.array([1, 2, 3]), slab)
+    p = derived_parameters(rail, slab)
+    e26 = cut_on_frequency(np.array([1, 2, 3]), slab.width, p.omega_os, p.omega_or, p.kappa2)
     np.testing.assert_allclose(e26[0], omega_os)
     assert abs(e26[1] / w[2] - 1) < 0.008
     assert abs(e26[2] / w[3] - 1) < 0.001

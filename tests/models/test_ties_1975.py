@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
+from reportgen.models import rail as rl
 from reportgen.models import ties_1975 as t
 from reportgen.models.parameters import RailParameters, SlabParameters
 
@@ -25,12 +26,6 @@ BLEVINS = [4.73004074, 7.85320462, 10.9956078, 14.1371655, 17.2787597]
 def test_free_free_roots():
     # table printed to 9 significant figures: half a unit of the last digit
     np.testing.assert_allclose(t.free_free_beam_roots(5), BLEVINS, rtol=0, atol=5e-8)
-
-
-def test_gamma_eq_2_4_approximates_roots():
-    g = t.gamma_eq_2_4(np.arange(2, 7), 1.0)
-    np.testing.assert_allclose(g, BLEVINS, rtol=4e-3)
-    assert t.gamma_eq_2_4(1, 3.0) == 0.0
 
 
 def test_mode_shapes_orthonormal_norm_L():
@@ -88,19 +83,19 @@ def test_rail_integral_closed_form(delta):
     kappa1 = 4.75
     num = integrate.quad(lambda k: 1.0 / ((1 + k**4 / kappa1) ** 2 + delta**2),
                          -np.inf, np.inf, epsabs=0, epsrel=1e-12)[0] / (2 * math.pi)
-    assert t.rail_wavenumber_integral(kappa1, delta) == pytest.approx(num, rel=1e-10)
+    assert rl.rail_wavenumber_integral(kappa1, delta) == pytest.approx(num, rel=1e-10)
 
 
 def test_rail_integral_factor_vs_published():
     kappa1 = 0.041 / FT**4
     k4 = kappa1**0.25
     # (1/2pi) * 3 pi/(4 sqrt2) * kappa1^(1/4) = 3 kappa1^(1/4)/(8 sqrt 2)
-    assert t.rail_wavenumber_integral(kappa1, form="delta0") == pytest.approx(
+    assert rl.rail_wavenumber_integral(kappa1, form="delta0") == pytest.approx(
         3 * math.pi / (4 * math.sqrt(2)) / (2 * math.pi) * k4, rel=1e-14)
     # printed (kappa1/64)^(1/4) = (1/2pi) int dk/(1 + k^4/kappa1) (first power)
     first_power = integrate.quad(lambda k: 1 / (1 + k**4 / kappa1), -np.inf, np.inf)[0] / (2 * math.pi)
-    assert t.rail_wavenumber_integral(kappa1, form="published") == pytest.approx(first_power, rel=1e-9)
-    ratio = t.rail_wavenumber_integral(kappa1, form="published") / t.rail_wavenumber_integral(
+    assert rl.rail_wavenumber_integral(kappa1, form="published") == pytest.approx(first_power, rel=1e-9)
+    ratio = rl.rail_wavenumber_integral(kappa1, form="published") / rl.rail_wavenumber_integral(
         kappa1, form="delta0")
     assert ratio == pytest.approx(4.0 / 3.0, rel=1e-14)
 
@@ -109,11 +104,11 @@ def test_second_factor_appendix_a(case1):
     rail, slab = case1
     # feet: 10 * (0.041/64)^(1/4) = 1.5909; dimensionless, so identical in SI
     assert t.eq_2_59_second_factor(10.0, 0.041) == pytest.approx(10 * (0.041 / 64) ** 0.25)
-    si = t.eq_2_59_second_factor(slab.width, t.kappa_1(rail))
+    si = t.eq_2_59_second_factor(slab.width, rl.kappa1(rail))
     assert si == pytest.approx(1.5909, abs=1e-4)
     assert si == pytest.approx(t.eq_2_59_second_factor(10.0, 0.041), rel=1e-12)
     # correct factor: 3/4 of it
-    assert t.eq_2_59_second_factor(slab.width, t.kappa_1(rail), "delta0") == pytest.approx(
+    assert t.eq_2_59_second_factor(slab.width, rl.kappa1(rail), "delta0") == pytest.approx(
         0.75 * si, rel=1e-14)
     # "approximately two" holds for eq. 2.55's (kappa1/64)^(1/4) = 1/4.5 ft^-1:
     assert t.eq_2_59_second_factor(10.0, 64 / 4.5**4) == pytest.approx(10 / 4.5)
@@ -144,8 +139,8 @@ def test_eq_2_58_vs_2_57(tie_system):
     e57 = t.eq_2_57_integrated_spectrum(omega, rail, ties, g, psi)
     e58 = t.eq_2_58_integrated_spectrum(omega, rail, ties, g, psi)
     d = rail.fastener_loss_factor
-    exact = t.rail_wavenumber_integral(t.kappa_1(rail), d)
-    np.testing.assert_allclose(e58 / e57, (t.kappa_1(rail) / 64) ** 0.25 / ((1 + d**2) * exact),
+    exact = rl.rail_wavenumber_integral(rl.kappa1(rail), d)
+    np.testing.assert_allclose(e58 / e57, (rl.kappa1(rail) / 64) ** 0.25 / ((1 + d**2) * exact),
                                rtol=1e-12)
     # = 4/3 / (1 + 0.198 d^2 + ...) -> 1.32 for d = 0.2
     assert (e58 / e57)[0] == pytest.approx(1.3227, abs=1e-3)
@@ -159,11 +154,11 @@ def test_eq_2_59_is_first_mode_of_2_58(tie_system):
     e58 = t.eq_2_58_integrated_spectrum(omega, rail, ties, [0.0], [1.0])
     omega_os = math.sqrt(ties.support_stiffness / ties.mass_per_area)
     e59 = t.eq_2_59_integrated_spectrum(omega, omega_os, ties.support_loss_factor, ties.width,
-                                        t.kappa_1(rail))
+                                        rl.kappa1(rail))
     np.testing.assert_allclose(e59, e58, rtol=1e-13)
     # first factor = SDOF T_F^2 of eq. 2.47
     tf2 = omega_os**4 * (1 + 0.15**2) / ((omega**2 - omega_os**2) ** 2 + 0.15**2 * omega_os**4)
-    np.testing.assert_allclose(e59 / t.eq_2_59_second_factor(ties.width, t.kappa_1(rail)), tf2,
+    np.testing.assert_allclose(e59 / t.eq_2_59_second_factor(ties.width, rl.kappa1(rail)), tf2,
                                rtol=1e-12)
 
 

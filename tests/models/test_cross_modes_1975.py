@@ -1,0 +1,66 @@
+"""Tests of reportgen.models.cross_modes_1975 (eq. 2.4, 2.6, 2.7 of the 1975 report) against
+independent values: hand-evaluated closed forms and the free-free beam roots (Blevins 1979)."""
+
+import numpy as np
+import pytest
+
+from reportgen.models import cross_modes_1975 as cm
+from reportgen.models.slab_1975 import derived_parameters
+
+# Free-free beam roots gamma L of cos x cosh x = 1, modes 1..5 (Blevins, Formulas for Natural
+# Frequency and Mode Shape, 1979, Table 8-1).
+BLEVINS = np.array([4.73004074, 7.85320462, 10.9956078, 14.1371655, 17.2787597])
+
+
+def test_eq_2_4_at_zero_wavenumber_approximates_free_free_roots():
+    # eq. 2.4 at kx = 0: (n - 1/2) pi / L, within 0.4 % of the exact roots
+    g = cm.cross_wavenumber(0.0, np.arange(2, 7), 1.0)
+    np.testing.assert_allclose(g, BLEVINS, rtol=4e-3)
+    assert cm.cross_wavenumber(0.0, 1, 3.0) == 0.0
+
+
+def test_eq_2_4_coefficients_reproduce_gamma4():
+    # gamma_n^4 = c_n + 2 m^2 kx^2 with m = n pi/L, c_n = ((n - 1/2) pi/L)^4 (eq. 2.4 to the 4th power)
+    L, kx = 2.5, np.array([0.0, 0.7, 3.0])
+    for n in (2, 3, 5):
+        c, m2 = cm.cross_wavenumber4_coefficients(n, L)
+        assert c == pytest.approx(((n - 0.5) * np.pi / L) ** 4, rel=1e-14)
+        assert m2 == pytest.approx((n * np.pi / L) ** 2, rel=1e-14)
+        np.testing.assert_allclose(c + 2 * m2 * kx**2, cm.cross_wavenumber(kx, n, L) ** 4, rtol=1e-13)
+    assert cm.cross_wavenumber4_coefficients(1, L) == (0.0, 0.0)
+
+
+def test_mode_number_checked():
+    with pytest.raises(ValueError):
+        cm.cross_wavenumber(0.0, 0, 1.0)
+    with pytest.raises(ValueError):
+        cm.mode_shape_large_kx(0.0, 1, 1.0)
+
+
+def test_cross_wavenumber_and_cut_on(case1):
+    rail, slab = case1
+    p = derived_parameters(rail, slab)
+    L = slab.width
+    # eq. 2.4 at kx = 0: gamma_n = (n - 1/2) pi / L (free-free beam: 4.730/L ~ 1.5 pi/L)
+    assert float(cm.cross_wavenumber(0.0, 2, L)) == pytest.approx(1.5 * np.pi / L, rel=1e-12)
+    assert float(cm.cross_wavenumber(3.0, 1, L)) == 0.0
+    # alpha^4 = kx^4 + gamma^4 (B.5): hand value for n = 2, kx L = 4
+    kx = 4.0 / L
+    g4 = (2 * np.pi / L) ** 4 * (0.75**4 + 2 * (4.0 / (2 * np.pi)) ** 2)
+    assert float(cm.alpha_times_width(kx, 2, L)) == pytest.approx((4.0**4 + g4 * L**4) ** 0.25, rel=1e-12)
+    # eq. 2.6 equals the frequency where alpha^4 (eq. 2.5a) = gamma_n^4(0)
+    for n in (2, 3):
+        w = cm.cut_on_frequency(n, L, p.omega_os, p.omega_or, p.kappa2)
+        g4 = ((n - 0.5) * np.pi / L) ** 4
+        assert p.kappa2 * (w**2 - p.omega_os**2) / p.omega_or**2 == pytest.approx(g4, rel=1e-12)
+    assert float(cm.cut_on_frequency(1, L, p.omega_os, p.omega_or, p.kappa2)) == p.omega_os
+
+
+def test_mode_shape_limit_normalisation():
+    L = 3.0
+    y = np.linspace(0, L, 20001)
+    psi = cm.mode_shape_large_kx(y, 2, L)
+    assert psi[0] == -1.0  # normalised to -1 at the free edge, as printed (Figs. 2.4/2.5)
+    # printed shape has norm L/2, not the L of eq. 2.8b; "unit" restores L
+    assert np.trapezoid(psi**2, y) == pytest.approx(L / 2, rel=1e-6)
+    assert np.trapezoid(cm.mode_shape_large_kx(y, 3, L, "unit") ** 2, y) == pytest.approx(L, rel=1e-6)
