@@ -12,14 +12,10 @@ import numpy as np
 
 from reportgen.analysis.common import as_list
 from reportgen.analysis.params import rail_parameters, slab_parameters
-from reportgen.models import bands, cross_modes_1975, rail as rail_model, slab_1975, slab_exact, strip_modes
+from reportgen.models import bands, cross_modes_1975, radiation, rail as rail_model, slab_1975, slab_exact, strip_modes
 from reportgen.models.parameters import RailParameters, SlabParameters
 from reportgen.models.sdof import transmissibility_solid
 from reportgen.scenario import Scenario
-
-#: Characteristic impedance of air at 20 °C, 1 atm [kg/(m^2 s)] (rho0 = 1.204 kg/m^3,
-#: c0 = 343.2 m/s; e.g. Kinsler & Frey, Fundamentals of Acoustics, table A10).
-RHO0_C0 = 1.204 * 343.2
 
 #: §2.11: "designs which minimize the integrated spectrum ... in the important
 #: frequency range from approximately 10 to 175 Hz are desired".
@@ -185,8 +181,7 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
 
     # --- radiated power, eq. 2.46 (sigma_rad = 1: [6] of the 1975 report above 70 Hz; used as an
     # upper bound below 70 Hz, where the real radiation efficiency of the slab is smaller)
-    ks2 = slab.support_stiffness**2 * (1 + slab.support_loss_factor**2)
-    w_rad = RHO0_C0 * omega**2 * total / ks2
+    w_rad = radiation.radiated_power(omega, total, slab.support_stiffness, slab.support_loss_factor)
 
     # --- metrics
     lo, hi = WEIGHTED_RANGE_HZ
