@@ -181,6 +181,18 @@ def resonance_insertion_loss_db(damping, method="point", damping_type="viscous",
     return float(-20.0 * np.log10(resonance_transmissibility(damping, method, damping_type, resonance_hz)))
 
 
+def _damping_for_resonance_il(il_db, method, damping_type, resonance_hz, upper):
+    """Damping (ratio or loss factor, by ``damping_type``) in [1e-4, upper] giving the insertion loss ``il_db``."""
+    target = -float(il_db)
+    if target <= 0:
+        raise ValueError("the resonance insertion loss must be negative (amplification)")
+
+    def g(damping):
+        return -resonance_insertion_loss_db(damping, method, damping_type, resonance_hz) - target
+
+    return float(brentq(g, 1e-4, upper, xtol=1e-12, rtol=1e-12))
+
+
 def damping_ratio_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="point", resonance_hz=16.0):
     r"""Viscous damping ratio that reproduces a resonance insertion loss (§3.8 of [1]).
 
@@ -208,14 +220,7 @@ def damping_ratio_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="p
     >>> round(damping_ratio_from_resonance_il(-6.3), 4)
     0.2767
     """
-    target = -float(il_db)
-    if target <= 0:
-        raise ValueError("the resonance insertion loss must be negative (amplification)")
-
-    def g(z):
-        return -resonance_insertion_loss_db(z, method, "viscous", resonance_hz) - target
-
-    return float(brentq(g, 1e-4, 50.0, xtol=1e-12, rtol=1e-12))
+    return _damping_for_resonance_il(il_db, method, "viscous", resonance_hz, 50.0)
 
 
 def loss_factor_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="point", resonance_hz=16.0):
@@ -235,14 +240,7 @@ def loss_factor_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="poi
     >>> round(loss_factor_from_resonance_il(-6.3), 4)
     0.5534
     """
-    target = -float(il_db)
-    if target <= 0:
-        raise ValueError("the resonance insertion loss must be negative (amplification)")
-
-    def g(eta):
-        return -resonance_insertion_loss_db(eta, method, "solid", resonance_hz) - target
-
-    return float(brentq(g, 1e-4, 100.0, xtol=1e-12, rtol=1e-12))
+    return _damping_for_resonance_il(il_db, method, "solid", resonance_hz, 100.0)
 
 
 def sdof_band_insertion_loss(
