@@ -45,9 +45,13 @@ References
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple, cast
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from reportgen.models.arrays import FloatArray, FloatOrArray
 
 __all__ = [
     "OCTAVE_RATIO",
@@ -93,24 +97,24 @@ class Bands(NamedTuple):
         Upper band-edge frequency [Hz].
     """
 
-    index: np.ndarray
+    index: np.ndarray  # type: ignore[assignment]  # the field shadows tuple.index
     nominal: np.ndarray
     center: np.ndarray
     lower: np.ndarray
     upper: np.ndarray
 
     @property
-    def width(self):
+    def width(self) -> FloatArray:
         """Bandwidth :math:`f_2 - f_1` [Hz]."""
-        return self.upper - self.lower
+        return cast(FloatArray, self.upper - self.lower)
 
 
-def _check_fraction(fraction):
+def _check_fraction(fraction: int) -> None:
     if fraction not in (1, 3):
         raise ValueError(f"fraction must be 1 (octave) or 3 (one-third octave), got {fraction!r}")
 
 
-def exact_midband_frequency(x, fraction=3):
+def exact_midband_frequency(x: FloatOrArray, fraction: int=3) -> FloatArray:
     r"""Exact mid-band frequency, IEC 61260-1:2014 eq. 2 (base 10, *b* odd).
 
     :math:`f_m = 1000\,G^{x/b}` with :math:`G = 10^{3/10}`.
@@ -143,7 +147,7 @@ def exact_midband_frequency(x, fraction=3):
     return 10.0 ** (3.0 + 3.0 * x / (10.0 * fraction))
 
 
-def band_edges(center_hz, fraction=3):
+def band_edges(center_hz: ArrayLike, fraction: int=3) -> tuple[FloatArray, FloatArray]:
     r"""Band-edge frequencies, IEC 61260-1:2014 eq. 4 and 5.
 
     :math:`f_{1,2} = f_m G^{\mp 1/(2b)}`.
@@ -172,7 +176,7 @@ def band_edges(center_hz, fraction=3):
     return fm / half, fm * half
 
 
-def band_index(frequency_hz, fraction=3):
+def band_index(frequency_hz: ArrayLike, fraction: int=3) -> NDArray[np.int_] | int:
     r"""Band number *x* of the band whose mid-band frequency is nearest ``frequency_hz``.
 
     Inverse of :func:`exact_midband_frequency`,
@@ -202,7 +206,7 @@ def band_index(frequency_hz, fraction=3):
     return x if x.ndim else int(x)
 
 
-def nominal_midband_frequency(x, fraction=3):
+def nominal_midband_frequency(x: ArrayLike, fraction: int=3) -> FloatArray | float:
     r"""Nominal mid-band frequency (label), IEC 61260-1:2014 Annex E.
 
     The one-third-octave band *x* is labelled by the R10 preferred number
@@ -239,7 +243,7 @@ def nominal_midband_frequency(x, fraction=3):
     return val if val.ndim else float(val)
 
 
-def fractional_octave_bands(f_low_hz, f_high_hz, fraction=3):
+def fractional_octave_bands(f_low_hz: ArrayLike, f_high_hz: ArrayLike, fraction: int=3) -> Bands:
     r"""Bands covering a nominal range, e.g. the one-third octaves 0.63 to 1600 Hz.
 
     All bands with band number from ``band_index(f_low_hz)`` to
@@ -266,13 +270,13 @@ def fractional_octave_bands(f_low_hz, f_high_hz, fraction=3):
     [16.0, 31.5, 63.0, 125.0]
     """
     _check_fraction(fraction)
-    x = np.arange(band_index(f_low_hz, fraction), band_index(f_high_hz, fraction) + 1)
+    x = np.arange(int(band_index(f_low_hz, fraction)), int(band_index(f_high_hz, fraction)) + 1)
     fm = exact_midband_frequency(x, fraction)
     lo, hi = band_edges(fm, fraction)
-    return Bands(x, nominal_midband_frequency(x, fraction), fm, lo, hi)
+    return Bands(x, cast(FloatArray, nominal_midband_frequency(x, fraction)), fm, lo, hi)
 
 
-def constant_width_bands(f_start_hz, f_stop_hz, width_hz):
+def constant_width_bands(f_start_hz: float, f_stop_hz: float, width_hz: float) -> Bands:
     r"""Contiguous constant-width bands, e.g. the 5 Hz bands of Figs. 2.12 to 2.15 of [2].
 
     Bands ``[f_start + i w, f_start + (i+1) w]`` for all *i* whose upper edge does
@@ -308,7 +312,7 @@ def constant_width_bands(f_start_hz, f_stop_hz, width_hz):
     return Bands(i, c.copy(), c, lo, hi)
 
 
-def _power_law_partial(fa, sa, fb, sb, x, use_pl):
+def _power_law_partial(fa: FloatOrArray, sa: FloatOrArray, fb: FloatOrArray, sb: FloatOrArray, x: FloatOrArray, use_pl: ArrayLike) -> FloatArray:
     """Integral from fa to x (fa <= x <= fb) of the interpolant through (fa, sa), (fb, sb)."""
     with np.errstate(divide="ignore", invalid="ignore"):
         # linear (trapezoid) interpolant
@@ -326,10 +330,10 @@ def _power_law_partial(fa, sa, fb, sb, x, use_pl):
         small = np.abs(t) < 1e-10
         phi = np.where(small, 1.0 + 0.5 * t, np.expm1(t) / np.where(small, 1.0, t))
         pl = safe_sa * safe_fa * lx * phi
-    return np.where(use_pl, pl, lin)
+    return cast(FloatArray, np.where(use_pl, pl, lin))
 
 
-def band_integral(frequency_hz, spectrum, lower_hz, upper_hz):
+def band_integral(frequency_hz: ArrayLike, spectrum: ArrayLike, lower_hz: ArrayLike, upper_hz: ArrayLike) -> FloatArray:
     r"""Band energy :math:`\int_{f_1}^{f_2} S(f)\,df` of a sampled spectrum.
 
     The samples are joined by power laws (straight lines in log-log), and the
@@ -388,15 +392,15 @@ def band_integral(frequency_hz, spectrum, lower_hz, upper_hz):
     seg = _power_law_partial(fa, sa, fb, sb, fb, use_pl)
     cum = np.concatenate([np.zeros(s.shape[:-1] + (1,)), np.cumsum(seg, axis=-1)], axis=-1)
 
-    def primitive(x):
+    def primitive(x: FloatArray) -> FloatArray:
         i = np.clip(np.searchsorted(f, x, side="right") - 1, 0, f.size - 2)
         part = _power_law_partial(fa[i], sa[..., i], fb[i], sb[..., i], x, use_pl[..., i])
-        return cum[..., i] + part
+        return cast(FloatArray, cum[..., i] + part)
 
     return primitive(hi) - primitive(lo)
 
 
-def band_average(frequency_hz, spectrum, lower_hz, upper_hz):
+def band_average(frequency_hz: ArrayLike, spectrum: ArrayLike, lower_hz: ArrayLike, upper_hz: ArrayLike) -> FloatArray:
     r"""Band-averaged spectral density :math:`\int_{f_1}^{f_2} S\,df / (f_2 - f_1)`.
 
     Parameters
@@ -417,10 +421,10 @@ def band_average(frequency_hz, spectrum, lower_hz, upper_hz):
     """
     lo = np.atleast_1d(np.asarray(lower_hz, dtype=float))
     hi = np.atleast_1d(np.asarray(upper_hz, dtype=float))
-    return band_integral(frequency_hz, spectrum, lo, hi) / (hi - lo)
+    return cast(FloatArray, band_integral(frequency_hz, spectrum, lo, hi) / (hi - lo))
 
 
-def band_energy_average(frequency_hz, transfer, lower_hz, upper_hz):
+def band_energy_average(frequency_hz: ArrayLike, transfer: ArrayLike, lower_hz: ArrayLike, upper_hz: ArrayLike) -> FloatArray:
     r"""Energy average of a sampled transfer function over bands.
 
     :math:`\overline{|T|^2} = \int_{f_1}^{f_2} |T(f)|^2 df / (f_2 - f_1)` [-],
@@ -445,7 +449,7 @@ def band_energy_average(frequency_hz, transfer, lower_hz, upper_hz):
     return band_average(frequency_hz, t2, lower_hz, upper_hz)
 
 
-def band_energy_average_function(func, lower_hz, upper_hz, points_per_band=4097):
+def band_energy_average_function(func: Callable[[FloatArray], ArrayLike], lower_hz: ArrayLike, upper_hz: ArrayLike, points_per_band: int=4097) -> FloatArray:
     r"""Energy average of an analytic transfer function over bands.
 
     :math:`\int_{f_1}^{f_2}|T(f)|^2 df/(f_2-f_1)`, evaluated on a grid of
@@ -477,9 +481,9 @@ def band_energy_average_function(func, lower_hz, upper_hz, points_per_band=4097)
     hi = np.atleast_1d(np.asarray(upper_hz, dtype=float))
     u = np.linspace(0.0, 1.0, int(points_per_band))
     out = np.empty(lo.shape)
-    for i, (a, b) in enumerate(zip(lo, hi)):
+    for i, (a, b) in enumerate(zip(lo, hi, strict=False)):
         f = a * (b / a) ** u
         f[0], f[-1] = a, b
         t2 = np.abs(np.asarray(func(f))) ** 2
         out[i] = band_integral(f, t2, [a], [b])[0] / (b - a)
-    return out
+    return cast(FloatArray, out)

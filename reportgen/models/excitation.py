@@ -61,8 +61,12 @@ References
 
 from __future__ import annotations
 
-import numpy as np
+from typing import cast
 
+import numpy as np
+from numpy.typing import ArrayLike
+
+from reportgen.models.arrays import ComplexArray, FloatArray
 from reportgen.models.bands import OCTAVE_RATIO, band_integral
 
 __all__ = [
@@ -130,7 +134,7 @@ ISO3095_2013_RAIL_ROUGHNESS_LIMIT = (
 _THIRD_OCTAVE_RELATIVE_WIDTH = OCTAVE_RATIO ** (1.0 / 6.0) - OCTAVE_RATIO ** (-1.0 / 6.0)
 
 
-def flat_force_psd(frequency_hz, psd=1.0):
+def flat_force_psd(frequency_hz: ArrayLike, psd: float=1.0) -> FloatArray:
     r"""Flat (white) force spectrum, the first excitation of §2.6.1 of [1].
 
     Parameters
@@ -150,10 +154,10 @@ def flat_force_psd(frequency_hz, psd=1.0):
     >>> flat_force_psd([1.0, 10.0], 2.0).tolist()
     [2.0, 2.0]
     """
-    return np.full(np.shape(frequency_hz), float(psd))
+    return cast(FloatArray, np.full(np.shape(frequency_hz), float(psd)))
 
 
-def flat_force_psd_from_rms(rms_force, f_low_hz, f_high_hz):
+def flat_force_psd_from_rms(rms_force: float, f_low_hz: float, f_high_hz: float) -> float:
     r"""Level of a flat force PSD with a given rms over a band.
 
     :math:`S_q = F_{rms}^2 / (f_2 - f_1)`.
@@ -178,7 +182,7 @@ def flat_force_psd_from_rms(rms_force, f_low_hz, f_high_hz):
     return float(rms_force) ** 2 / (float(f_high_hz) - float(f_low_hz))
 
 
-def psd_per_hz(psd_per_rad_s):
+def psd_per_hz(psd_per_rad_s: ArrayLike) -> FloatArray:
     r"""Convert a one-sided PSD per (rad/s) to per Hz: :math:`S(f) = 2\pi S(\omega)`.
 
     Parameters
@@ -194,7 +198,7 @@ def psd_per_hz(psd_per_rad_s):
     return 2.0 * np.pi * np.asarray(psd_per_rad_s)
 
 
-def psd_per_rad_per_s(psd_hz):
+def psd_per_rad_per_s(psd_hz: ArrayLike) -> FloatArray:
     r"""Convert a one-sided PSD per Hz to per (rad/s): :math:`S(\omega) = S(f)/(2\pi)`.
 
     Parameters
@@ -210,7 +214,7 @@ def psd_per_rad_per_s(psd_hz):
     return np.asarray(psd_hz) / (2.0 * np.pi)
 
 
-def wheel_impedance(frequency_hz, mass):
+def wheel_impedance(frequency_hz: ArrayLike, mass: float) -> ComplexArray:
     r"""Wheel impedance as a rigid mass, eq. 2.41 of [1]: :math:`z_w = -j\omega M`.
 
     For :math:`e^{-j\omega t}`, :math:`F = M\ddot x = -\omega^2 M x` and
@@ -238,7 +242,7 @@ def wheel_impedance(frequency_hz, mass):
     return -1j * 2.0 * np.pi * np.asarray(frequency_hz, dtype=float) * float(mass)
 
 
-def contact_impedance(rail_impedance, wheel_impedance_):
+def contact_impedance(rail_impedance: ArrayLike, wheel_impedance_: ArrayLike) -> ComplexArray:
     r"""Series combination :math:`z_r z_w / (z_r + z_w)` of eq. 2.40 of [1] [N s/m].
 
     ``wheel_impedance_ = inf`` gives the velocity-source limit ``z_r``
@@ -265,10 +269,12 @@ def contact_impedance(rail_impedance, wheel_impedance_):
     zw = np.asarray(wheel_impedance_, dtype=complex)
     with np.errstate(invalid="ignore"):
         z = zr * zw / (zr + zw)
-    return np.where(np.isinf(zw), zr, z)
+    return cast(ComplexArray, np.where(np.isinf(zw), zr, z))
 
 
-def force_psd_microroughness(frequency_hz, rail_impedance, speed, roughness_psd, wheel_mass=np.inf):
+def force_psd_microroughness(
+    frequency_hz: ArrayLike, rail_impedance: ArrayLike, speed: float, roughness_psd: ArrayLike, wheel_mass: float = np.inf
+) -> FloatArray:
     r"""Contact force PSD for micro-roughness excitation, eq. 2.40 with eq. 2.41 of [1].
 
     .. math::
@@ -315,7 +321,9 @@ def force_psd_microroughness(frequency_hz, rail_impedance, speed, roughness_psd,
     return psd_per_hz(s_omega)
 
 
-def force_psd_velocity_source(frequency_hz, rail_impedance, speed, roughness_psd):
+def force_psd_velocity_source(
+    frequency_hz: ArrayLike, rail_impedance: ArrayLike, speed: float, roughness_psd: ArrayLike
+) -> FloatArray:
     r"""Velocity-source limit of eq. 2.40 (wheel mass -> infinity), eq. 2.42 of [1].
 
     :math:`S_q(\omega) \approx (\omega^2/S)\,|z_r|^2\,\Phi_r(\omega/S)`, returned
@@ -329,7 +337,7 @@ def force_psd_velocity_source(frequency_hz, rail_impedance, speed, roughness_psd
     return force_psd_microroughness(frequency_hz, rail_impedance, speed, roughness_psd, np.inf)
 
 
-def combine_roughness_levels(*levels_db):
+def combine_roughness_levels(*levels_db: ArrayLike) -> FloatArray:
     r"""Combined (wheel + rail) roughness level, energy sum of incoherent spectra.
 
     :math:`L = 10\log_{10}\sum_i 10^{L_i/10}` [dB re 1 µm] (ISO 3095 / EN 15610
@@ -350,16 +358,19 @@ def combine_roughness_levels(*levels_db):
     >>> round(float(combine_roughness_levels(0.0, 0.0)), 6)
     3.0103
     """
-    return 10.0 * np.log10(sum(10.0 ** (np.asarray(l, dtype=float) / 10.0) for l in levels_db))
+    return 10.0 * np.log10(sum(10.0 ** (np.asarray(level, dtype=float) / 10.0) for level in levels_db))
 
 
-def _exact_wavelength(wavelength_m):
+def _exact_wavelength(wavelength_m: ArrayLike) -> FloatArray:
     """Snap nominal one-third-octave wavelengths to the exact base-10 series 10^(x/10) m."""
     x = np.rint(10.0 * np.log10(np.asarray(wavelength_m, dtype=float)))
-    return 10.0 ** (x / 10.0)
+    return cast(FloatArray, 10.0 ** (x / 10.0))
 
 
-def roughness_psd_from_band_levels(level_db, wavelength_m=None, wavenumber=None, exact_centres=True):
+def roughness_psd_from_band_levels(
+    level_db: ArrayLike, wavelength_m: ArrayLike | None = None, wavenumber: ArrayLike | None = None,
+    exact_centres: bool = True,
+) -> tuple[FloatArray, FloatArray]:
     r"""Wavenumber PSD from one-third-octave roughness levels [m^2/(rad/m)].
 
     :math:`\Phi_r(k_c) = r_{rms}^2/\Delta k` with
@@ -409,7 +420,7 @@ def roughness_psd_from_band_levels(level_db, wavelength_m=None, wavenumber=None,
     return k, ms / (k * _THIRD_OCTAVE_RELATIVE_WIDTH)
 
 
-def interpolate_roughness_psd(wavenumber, table_wavenumber, table_psd, fill_value=np.nan):
+def interpolate_roughness_psd(wavenumber: ArrayLike, table_wavenumber: ArrayLike, table_psd: ArrayLike, fill_value: float = np.nan) -> FloatArray:
     r"""Log-log interpolation of a tabulated roughness wavenumber PSD.
 
     Straight lines between the band values on log-log axes. Outside the table
@@ -445,10 +456,10 @@ def interpolate_roughness_psd(wavenumber, table_wavenumber, table_psd, fill_valu
     inside = (k >= kt.min() * (1 - 1e-12)) & (k <= kt.max() * (1 + 1e-12))
     lkq = np.log(np.where(inside, k, kt[order][0]))
     val = np.exp(np.interp(lkq, lk, lp))
-    return np.where(inside, val, fill_value)
+    return cast(FloatArray, np.where(inside, val, fill_value))
 
 
-def iso3095_limit_roughness_psd(wavenumber, fill_value=np.nan):
+def iso3095_limit_roughness_psd(wavenumber: ArrayLike, fill_value: float = np.nan) -> FloatArray:
     r"""Wavenumber PSD of the ISO 3095:2013 rail roughness limit (see the warning
     on :data:`ISO3095_2013_RAIL_ROUGHNESS_LIMIT`).
 
@@ -474,8 +485,9 @@ def iso3095_limit_roughness_psd(wavenumber, fill_value=np.nan):
 
 
 def force_psd_from_roughness_levels(
-    frequency_hz, rail_impedance, speed, level_db, wavelength_m, wheel_mass=np.inf, fill_value=np.nan
-):
+    frequency_hz: ArrayLike, rail_impedance: ArrayLike, speed: float, level_db: ArrayLike, wavelength_m: ArrayLike,
+    wheel_mass: float = np.inf, fill_value: float = np.nan,
+) -> FloatArray:
     r"""Absolute contact force PSD from one-third-octave roughness levels and speed.
 
     Chains :func:`roughness_psd_from_band_levels`,
@@ -508,10 +520,10 @@ def force_psd_from_roughness_levels(
     kt, pt = roughness_psd_from_band_levels(level_db, wavelength_m=wavelength_m)
     phi = interpolate_roughness_psd(2.0 * np.pi * f / float(speed), kt, pt, np.nan)
     s = force_psd_microroughness(f, rail_impedance, speed, phi, wheel_mass)
-    return np.where(np.isnan(phi), fill_value, s)
+    return cast(FloatArray, np.where(np.isnan(phi), fill_value, s))
 
 
-def force_band_levels_db(frequency_hz, force_psd, lower_hz, upper_hz):
+def force_band_levels_db(frequency_hz: ArrayLike, force_psd: ArrayLike, lower_hz: ArrayLike, upper_hz: ArrayLike) -> FloatArray:
     r"""Band force levels :math:`10\log_{10}(\int_{f_1}^{f_2} S_q\,df / F_0^2)` [dB re 1 N].
 
     Band energy by :func:`reportgen.models.bands.band_integral` (power-law

@@ -33,12 +33,15 @@ References
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from collections.abc import Callable
+from typing import NamedTuple, cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
 from reportgen.models import bands as _bands
+from reportgen.models.arrays import FloatArray, FloatOrArray
 from reportgen.models.sdof import (
     peak_transmissibility_viscous,
     transmissibility_solid,
@@ -108,15 +111,16 @@ SLAB_LENGTH = 4.0 * SECTION_LENGTH
 CONCRETE_DENSITY = 150.0 * LB / FT**3
 
 
-def _t2_viscous(resonance_hz, damping_ratio):
+def _t2_viscous(resonance_hz: ArrayLike, damping_ratio: ArrayLike) -> Callable[[FloatArray], FloatArray]:
     return lambda f: transmissibility_viscous(f, resonance_hz, damping_ratio)
 
 
-def _t2_solid(resonance_hz, loss_factor):
+def _t2_solid(resonance_hz: ArrayLike, loss_factor: ArrayLike) -> Callable[[FloatArray], FloatArray]:
     return lambda f: transmissibility_solid(f, resonance_hz, loss_factor)
 
 
-def resonance_transmissibility(damping, method="point", damping_type="viscous", resonance_hz=16.0):
+def resonance_transmissibility(damping: float, method: str = "point", damping_type: str = "viscous",
+                               resonance_hz: float = 16.0) -> float:
     r"""Transmissibility measure at resonance for a given damping.
 
     Parameters
@@ -167,7 +171,8 @@ def resonance_transmissibility(damping, method="point", damping_type="viscous", 
     return float(np.sqrt(_bands.band_energy_average_function(func, [lo], [hi])[0]))
 
 
-def resonance_insertion_loss_db(damping, method="point", damping_type="viscous", resonance_hz=16.0):
+def resonance_insertion_loss_db(damping: float, method: str = "point", damping_type: str = "viscous",
+                                resonance_hz: float = 16.0) -> float:
     r"""SDOF insertion loss at resonance, :math:`IL = -20\log_{10}T` [dB].
 
     ``T`` from :func:`resonance_transmissibility` (same arguments). Negative:
@@ -181,19 +186,20 @@ def resonance_insertion_loss_db(damping, method="point", damping_type="viscous",
     return float(-20.0 * np.log10(resonance_transmissibility(damping, method, damping_type, resonance_hz)))
 
 
-def _damping_for_resonance_il(il_db, method, damping_type, resonance_hz, upper):
+def _damping_for_resonance_il(il_db: float, method: str, damping_type: str, resonance_hz: float, upper: float) -> float:
     """Damping (ratio or loss factor, by ``damping_type``) in [1e-4, upper] giving the insertion loss ``il_db``."""
     target = -float(il_db)
     if target <= 0:
         raise ValueError("the resonance insertion loss must be negative (amplification)")
 
-    def g(damping):
+    def g(damping: float) -> float:
         return -resonance_insertion_loss_db(damping, method, damping_type, resonance_hz) - target
 
     return float(brentq(g, 1e-4, upper, xtol=1e-12, rtol=1e-12))
 
 
-def damping_ratio_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="point", resonance_hz=16.0):
+def damping_ratio_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, method: str = "point",
+                                    resonance_hz: float = 16.0) -> float:
     r"""Viscous damping ratio that reproduces a resonance insertion loss (§3.8 of [1]).
 
     Solves :math:`-20\log_{10}T(\zeta) = IL` with :func:`scipy.optimize.brentq`,
@@ -223,7 +229,8 @@ def damping_ratio_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="p
     return _damping_for_resonance_il(il_db, method, "viscous", resonance_hz, 50.0)
 
 
-def loss_factor_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="point", resonance_hz=16.0):
+def loss_factor_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, method: str = "point",
+                                  resonance_hz: float = 16.0) -> float:
     r"""Solid-damping loss factor that reproduces a resonance insertion loss.
 
     As :func:`damping_ratio_from_resonance_il` with eq. 2.47; closed form for
@@ -244,8 +251,9 @@ def loss_factor_from_resonance_il(il_db=MEASURED_IL_AT_RESONANCE_DB, method="poi
 
 
 def sdof_band_insertion_loss(
-    resonance_hz, damping, damping_type="viscous", f_low_hz=0.63, f_high_hz=1600.0, band_average=True
-):
+    resonance_hz: float, damping: float, damping_type: str = "viscous", f_low_hz: float = 0.63,
+    f_high_hz: float = 1600.0, band_average: bool = True,
+) -> tuple[_bands.Bands, FloatArray]:
     r"""SDOF insertion loss in one-third-octave bands (default 0.63 to 1600 Hz).
 
     :math:`IL_b = -10\log_{10}\overline{|T_F|^2}` with :math:`T_F` from eq. 2.49
@@ -292,14 +300,14 @@ def sdof_band_insertion_loss(
 
 
 def design_il_difference(
-    damping,
-    damping_type="viscous",
-    low_resonance_hz=8.0,
-    high_resonance_hz=25.0,
-    f_low_hz=0.63,
-    f_high_hz=1600.0,
-    band_average=True,
-):
+    damping: float,
+    damping_type: str = "viscous",
+    low_resonance_hz: float = 8.0,
+    high_resonance_hz: float = 25.0,
+    f_low_hz: float = 0.63,
+    f_high_hz: float = 1600.0,
+    band_average: bool = True,
+) -> tuple[_bands.Bands, FloatArray]:
     r"""Band insertion-loss advantage of the 8 Hz over the 25 Hz design (§4 of [1]).
 
     :math:`\Delta IL_b = IL_b(f_{os}=8) - IL_b(f_{os}=25)` per one-third-octave
@@ -332,7 +340,9 @@ def design_il_difference(
     return b, il_lo - il_hi
 
 
-def band_ranges_within(nominal_hz, values, low=5.0, high=10.0):
+def band_ranges_within(
+    nominal_hz: ArrayLike, values: ArrayLike, low: float = 5.0, high: float = 10.0
+) -> list[tuple[float, float]]:
     r"""Contiguous runs of bands whose value lies in ``[low, high]``.
 
     Parameters
@@ -357,7 +367,7 @@ def band_ranges_within(nominal_hz, values, low=5.0, high=10.0):
     f = np.asarray(nominal_hz, dtype=float)
     v = np.asarray(values, dtype=float)
     ok = (v >= low) & (v <= high)
-    runs = []
+    runs: list[tuple[float, float]] = []
     start = None
     for i, flag in enumerate(ok):
         if flag and start is None:
@@ -369,7 +379,7 @@ def band_ranges_within(nominal_hz, values, low=5.0, high=10.0):
     return runs
 
 
-def mass_per_length_for_resonance(stiffness_per_length, resonance_hz):
+def mass_per_length_for_resonance(stiffness_per_length: ArrayLike, resonance_hz: ArrayLike) -> FloatArray:
     r"""Mass per length that a support stiffness per length tunes to ``f0``.
 
     :math:`m' = K'/(2\pi f_{os})^2` (eq. 2.5b of [1] rearranged).
@@ -394,15 +404,15 @@ def mass_per_length_for_resonance(stiffness_per_length, resonance_hz):
     return np.asarray(stiffness_per_length) / (2.0 * np.pi * np.asarray(resonance_hz)) ** 2
 
 
-def stiffness_per_length_for_resonance(mass_per_length, resonance_hz):
+def stiffness_per_length_for_resonance(mass_per_length: ArrayLike, resonance_hz: ArrayLike) -> FloatArray:
     r"""Support stiffness per length giving ``f0`` for a mass per length.
 
     :math:`K' = m'(2\pi f_{os})^2` [N/m^2] (eq. 2.5b of [1]).
     """
-    return np.asarray(mass_per_length) * (2.0 * np.pi * np.asarray(resonance_hz)) ** 2
+    return cast(FloatArray, np.asarray(mass_per_length) * (2.0 * np.pi * np.asarray(resonance_hz)) ** 2)
 
 
-def slab_mass_per_length(width, thickness, density=CONCRETE_DENSITY):
+def slab_mass_per_length(width: ArrayLike, thickness: ArrayLike, density: FloatOrArray=CONCRETE_DENSITY) -> FloatArray:
     r"""Mass per length of a rectangular slab, :math:`m' = \rho L h` [kg/m].
 
     Parameters
@@ -412,7 +422,7 @@ def slab_mass_per_length(width, thickness, density=CONCRETE_DENSITY):
     density : float
         [kg/m^3]; default 150 lb/ft^3 concrete.
     """
-    return np.asarray(width) * np.asarray(thickness) * density
+    return cast(FloatArray, np.asarray(width) * np.asarray(thickness) * density)
 
 
 class StiffnessCheck(NamedTuple):
@@ -435,18 +445,18 @@ class StiffnessCheck(NamedTuple):
 
     stiffness_per_length: float
     implied_mass_per_length: float
-    slab_mass_per_length: tuple
-    ratio: tuple
+    slab_mass_per_length: tuple[float, float]
+    ratio: tuple[float, float]
     pads_per_length: float
 
 
 def check_overall_stiffness(
-    reading="as_printed",
-    resonance_hz=MEASURED_RESONANCE_HZ,
-    width=10.0 * FT,
-    thickness=(1.5 * FT, 2.0 * FT),
-    density=CONCRETE_DENSITY,
-):
+    reading: str = "as_printed",
+    resonance_hz: float = MEASURED_RESONANCE_HZ,
+    width: float = 10.0 * FT,
+    thickness: tuple[float, float] = (1.5 * FT, 2.0 * FT),
+    density: float = CONCRETE_DENSITY,
+) -> StiffnessCheck:
     r"""Plausibility of "2.5e7 lbf/ft/foot of slab" for a 16 Hz slab (§3.2 of [1]).
 
     Parameters
@@ -482,5 +492,6 @@ def check_overall_stiffness(
         "lbf_per_in": 2.5e7 * LBF / INCH / FT,
     }[reading]
     m = float(mass_per_length_for_resonance(k, resonance_hz))
-    slabs = tuple(float(slab_mass_per_length(width, h, density)) for h in thickness)
-    return StiffnessCheck(k, m, slabs, tuple(m / s for s in slabs), k / PAD_STIFFNESS_AT_SLAB_WEIGHT)
+    slabs = (float(slab_mass_per_length(width, thickness[0], density)),
+             float(slab_mass_per_length(width, thickness[1], density)))
+    return StiffnessCheck(k, m, slabs, (m / slabs[0], m / slabs[1]), k / PAD_STIFFNESS_AT_SLAB_WEIGHT)

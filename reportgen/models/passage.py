@@ -24,7 +24,12 @@ References
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from reportgen.models.arrays import FloatArray, FloatOrArray
 
 __all__ = [
     "passage_frequency",
@@ -35,7 +40,7 @@ __all__ = [
 ]
 
 
-def passage_frequency(speed, length):
+def passage_frequency(speed: ArrayLike, length: ArrayLike) -> FloatArray:
     r"""Passage frequency of a repeated length, :math:`f = V/\ell` (§3.7 of [1]_).
 
     Parameters
@@ -57,11 +62,11 @@ def passage_frequency(speed, length):
     >>> round(float(passage_frequency(58.8 * 0.3048, 60 * 0.3048)), 12)
     0.98
     """
-    return np.asarray(speed, dtype=float) / np.asarray(length, dtype=float)
+    return cast(FloatArray, np.asarray(speed, dtype=float) / np.asarray(length, dtype=float))
 
 
-def passage_frequencies(speed, axle_spacing, neighbouring_truck_distance,
-                        car_length):
+def passage_frequencies(speed: ArrayLike, axle_spacing: ArrayLike, neighbouring_truck_distance: ArrayLike,
+                        car_length: ArrayLike) -> dict[str, FloatArray]:
     r"""The three passage frequencies identified in Fig. 3.13 of [1]_.
 
     .. math::
@@ -100,7 +105,7 @@ def passage_frequencies(speed, axle_spacing, neighbouring_truck_distance,
             "car": passage_frequency(speed, car_length)}
 
 
-def critical_speed(frequency, length):
+def critical_speed(frequency: ArrayLike, length: ArrayLike) -> FloatArray:
     r"""Speed at which the passage frequency of ``length`` equals ``frequency``.
 
     :math:`V = f\,\ell` (inverse of §3.7 of [1]_).
@@ -122,10 +127,10 @@ def critical_speed(frequency, length):
     >>> float(critical_speed(8.0, 2.5))
     20.0
     """
-    return np.asarray(frequency, dtype=float) * np.asarray(length, dtype=float)
+    return cast(FloatArray, np.asarray(frequency, dtype=float) * np.asarray(length, dtype=float))
 
 
-def octave_distance(frequency, reference):
+def octave_distance(frequency: ArrayLike, reference: ArrayLike) -> FloatArray:
     r"""Distance between two frequencies in octaves, :math:`|\log_2(f/f_0)|`.
 
     Parameters
@@ -145,11 +150,14 @@ def octave_distance(frequency, reference):
     >>> float(octave_distance(20.0, 10.0))
     1.0
     """
-    return np.abs(np.log2(np.asarray(frequency, dtype=float)
-                          / np.asarray(reference, dtype=float)))
+    return cast(FloatArray, np.abs(np.log2(np.asarray(frequency, dtype=float)
+                          / np.asarray(reference, dtype=float))))
 
 
-def flag_near_resonance(frequencies, resonance, octaves=1.0 / 3.0, harmonics=1):
+def flag_near_resonance(
+    frequencies: FloatOrArray | dict[str, FloatOrArray], resonance: ArrayLike, octaves: float = 1.0 / 3.0,
+    harmonics: int = 1,
+) -> NDArray[np.bool_] | dict[str, bool]:
     r"""Which passage frequencies lie within a fraction of an octave of a resonance.
 
     A passage frequency :math:`f` (or one of its harmonics :math:`h f`,
@@ -186,10 +194,10 @@ def flag_near_resonance(frequencies, resonance, octaves=1.0 / 3.0, harmonics=1):
     """
     h = np.arange(1, int(harmonics) + 1)
 
-    def _flag(f):
-        f = np.asarray(f, dtype=float)
-        d = octave_distance(f[..., None] * h, resonance)
-        return np.any(d <= octaves, axis=-1)
+    def _flag(f: FloatOrArray) -> NDArray[np.bool_]:
+        fa = np.asarray(f, dtype=float)
+        d = octave_distance(fa[..., None] * h, resonance)
+        return cast(NDArray[np.bool_], np.any(d <= octaves, axis=-1))
 
     if isinstance(frequencies, dict):
         return {name: bool(_flag(f)) for name, f in frequencies.items()}

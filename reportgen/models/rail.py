@@ -51,7 +51,10 @@ References
 
 from __future__ import annotations
 
+from typing import Literal, cast
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from reportgen.models.parameters import RailParameters
 
@@ -86,7 +89,7 @@ def kappa1(rail: RailParameters) -> float:
     return rail.fastener_stiffness / rail.bending_stiffness
 
 
-def free_wavenumber4(rail: RailParameters, omega):
+def free_wavenumber4(rail: RailParameters, omega: ArrayLike) -> NDArray[np.float64]:
     """Free-wave wavenumber of the uncoupled rail, :math:`k_r^4` [m^-4] (eq. 2.2b).
 
     :math:`k_r^4 = \\kappa_1[(\\omega/\\omega_{or})^2 - 1]`; negative below
@@ -107,7 +110,7 @@ def free_wavenumber4(rail: RailParameters, omega):
     return kappa1(rail) * ((w / natural_frequency(rail)) ** 2 - 1.0)
 
 
-def dispersion_frequency(rail: RailParameters, kx):
+def dispersion_frequency(rail: RailParameters, kx: ArrayLike) -> NDArray[np.float64]:
     """Uncoupled rail dispersion curve :math:`\\omega_r(k_x)` [rad/s] (eq. 2.2 inverted).
 
     :math:`\\omega_r^2 = (E_rI_rk_x^4 + K_r)/\\rho_r` (rail on a rigid base).
@@ -116,7 +119,9 @@ def dispersion_frequency(rail: RailParameters, kx):
     return np.sqrt((rail.bending_stiffness * k**4 + rail.fastener_stiffness) / rail.mass_per_length)
 
 
-def point_receptance(rail: RailParameters, omega, base_receptance=None):
+def point_receptance(
+    rail: RailParameters, omega: ArrayLike, base_receptance: ArrayLike | None = None
+) -> NDArray[np.complex128]:
     """Driving-point receptance :math:`\\xi(0)/q` of the infinite rail [m/N].
 
     Closed form :math:`1/(2\\sqrt2 E_rI_r a^3)`, :math:`a^4 = (K^* -
@@ -149,16 +154,16 @@ def point_receptance(rail: RailParameters, omega, base_receptance=None):
     True
     """
     w = np.asarray(omega, dtype=float)
-    k_star = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
+    k_star: complex | NDArray[np.complex128] = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
     if base_receptance is not None:
         k_star = 1.0 / (1.0 / k_star + np.asarray(base_receptance))
     a4 = (k_star - rail.mass_per_length * w**2) / rail.bending_stiffness
     a4 = np.asarray(a4, dtype=complex)
     a = a4**0.25  # principal branch
-    return 1.0 / (2.0 * np.sqrt(2.0) * rail.bending_stiffness * a**3)
+    return cast(NDArray[np.complex128], 1.0 / (2.0 * np.sqrt(2.0) * rail.bending_stiffness * a**3))
 
 
-def point_impedance(rail: RailParameters, omega):
+def point_impedance(rail: RailParameters, omega: ArrayLike) -> NDArray[np.complex128]:
     """Driving-point impedance :math:`z_r = q/(-j\\omega\\xi(0))` [N s/m] of the uncoupled rail.
 
     Uncoupled-rail limit of eq. 2.18 (velocity :math:`-j\\omega\\xi` for
@@ -168,7 +173,9 @@ def point_impedance(rail: RailParameters, omega):
     return 1.0 / (-1j * w * point_receptance(rail, w))
 
 
-def rail_wavenumber_integral(kappa1, delta_r=0.0, form="exact"):
+def rail_wavenumber_integral(
+    kappa1: ArrayLike, delta_r: ArrayLike = 0.0, form: Literal["exact", "delta0", "published"] = "exact"
+) -> NDArray[np.float64]:
     r"""The rail wavenumber integral of eq. 2.38/2.57 of [1]_ and its approximations [1/m].
 
     .. math::
@@ -225,17 +232,19 @@ def rail_wavenumber_integral(kappa1, delta_r=0.0, form="exact"):
     if form == "published":
         return (np.asarray(kappa1, dtype=float) / 64.0) ** 0.25 + 0.0 * d
     if form == "delta0":
-        return 3.0 * k4 / (8.0 * _SQRT2) + 0.0 * d
+        return cast(NDArray[np.float64], 3.0 * k4 / (8.0 * _SQRT2) + 0.0 * d)
     if form != "exact":
         raise ValueError("form must be 'exact', 'delta0' or 'published'")
     safe = np.where(d > 0.0, d, 1.0)
     ratio = np.where(d > 0.0,
                      np.sin(0.75 * np.arctan(safe)) / (safe * (1.0 + safe**2) ** 0.375),
                      0.75)
-    return k4 / (2.0 * _SQRT2) * ratio
+    return cast(NDArray[np.float64], k4 / (2.0 * _SQRT2) * ratio)
 
 
-def rigid_base_integrated_force_spectrum(rail: RailParameters, width: float, frequency_hz):
+def rigid_base_integrated_force_spectrum(
+    rail: RailParameters, width: float, frequency_hz: ArrayLike
+) -> NDArray[np.float64]:
     r"""Integrated floor-force spectrum with the track bonded to the floor [m^-2].
 
     The reference for the exact-model insertion loss: the same rail and
@@ -277,11 +286,11 @@ def rigid_base_integrated_force_spectrum(rail: RailParameters, width: float, fre
     c = kr - rail.mass_per_length * omega**2
     scale = np.abs(c / ei) ** 0.25  # wavenumber scale of each frequency
 
-    def integrand(u):
+    def integrand(u: float) -> NDArray[np.float64]:
         # k = scale * u / (1 - u), u in [0, 1)
         k = scale * u / (1.0 - u)
         dk = scale / (1.0 - u) ** 2
-        return np.abs(kr / (ei * k**4 + c)) ** 2 * dk
+        return cast(NDArray[np.float64], np.abs(kr / (ei * k**4 + c)) ** 2 * dk)
 
     val, _ = quad_vec(integrand, 0.0, 1.0, epsrel=1e-10, epsabs=0.0, points=[0.5])
-    return val / (np.pi * width)
+    return cast(NDArray[np.float64], val / (np.pi * width))

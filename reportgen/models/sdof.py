@@ -28,7 +28,10 @@ References
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from reportgen.models.parameters import G_N
 
@@ -50,7 +53,7 @@ __all__ = [
 ]
 
 
-def resonance_frequency(stiffness, mass):
+def resonance_frequency(stiffness: ArrayLike, mass: ArrayLike) -> NDArray[np.float64]:
     r"""Rigid-body resonance of the slab on its supports, eq. 2.5b of [1].
 
     :math:`f_{os} = \frac{1}{2\pi}\sqrt{K_s/\rho_s}`. Stiffness and mass must be
@@ -73,10 +76,10 @@ def resonance_frequency(stiffness, mass):
     >>> round(float(resonance_frequency(4.0 * np.pi**2 * 100.0, 1.0)), 12)
     10.0
     """
-    return np.sqrt(np.asarray(stiffness) / np.asarray(mass)) / (2.0 * np.pi)
+    return cast(NDArray[np.float64], np.sqrt(np.asarray(stiffness) / np.asarray(mass)) / (2.0 * np.pi))
 
 
-def resonance_from_static_deflection(deflection):
+def resonance_from_static_deflection(deflection: ArrayLike) -> NDArray[np.float64]:
     r"""Resonance of a linear spring-mass from its static deflection under gravity.
 
     :math:`f_0 = \frac{1}{2\pi}\sqrt{g/\delta}` (textbook; e.g. Harris'
@@ -101,7 +104,7 @@ def resonance_from_static_deflection(deflection):
     return np.sqrt(G_N / np.asarray(deflection)) / (2.0 * np.pi)
 
 
-def static_deflection(resonance_hz):
+def static_deflection(resonance_hz: ArrayLike) -> NDArray[np.float64]:
     r"""Static deflection under gravity of a spring-mass with resonance ``f0``.
 
     Inverse of :func:`resonance_from_static_deflection`:
@@ -120,7 +123,7 @@ def static_deflection(resonance_hz):
     return G_N / (2.0 * np.pi * np.asarray(resonance_hz)) ** 2
 
 
-def loss_factor_from_damping_ratio(damping_ratio, frequency_hz, resonance_hz):
+def loss_factor_from_damping_ratio(damping_ratio: ArrayLike, frequency_hz: ArrayLike, resonance_hz: ArrayLike) -> NDArray[np.float64]:
     r"""Equivalent solid-damping loss factor of a viscous damper, eq. 2.48 / eq. 4.2 of [1].
 
     :math:`\delta_s = 2\zeta_s f / f_{os}`; at resonance :math:`\delta_s = 2\zeta_s`.
@@ -144,24 +147,24 @@ def loss_factor_from_damping_ratio(damping_ratio, frequency_hz, resonance_hz):
     >>> float(loss_factor_from_damping_ratio(0.05, 20.0, 10.0))
     0.2
     """
-    return 2.0 * np.asarray(damping_ratio) * np.asarray(frequency_hz) / np.asarray(resonance_hz)
+    return cast(NDArray[np.float64], 2.0 * np.asarray(damping_ratio) * np.asarray(frequency_hz) / np.asarray(resonance_hz))
 
 
-def damping_ratio_from_loss_factor(loss_factor, frequency_hz, resonance_hz):
+def damping_ratio_from_loss_factor(loss_factor: ArrayLike, frequency_hz: ArrayLike, resonance_hz: ArrayLike) -> NDArray[np.float64]:
     r"""Inverse of :func:`loss_factor_from_damping_ratio` (eq. 4.2 of [1]).
 
     :math:`\zeta_s = \delta_s f_{os} / (2 f)` [-].
     """
-    return np.asarray(loss_factor) * np.asarray(resonance_hz) / (2.0 * np.asarray(frequency_hz))
+    return cast(NDArray[np.float64], np.asarray(loss_factor) * np.asarray(resonance_hz) / (2.0 * np.asarray(frequency_hz)))
 
 
-def _ratio2_loss2(frequency_hz, resonance_hz, loss_factor):
+def _ratio2_loss2(frequency_hz: ArrayLike, resonance_hz: ArrayLike, loss_factor: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Squared frequency ratio :math:`(f/f_{os})^2` and squared loss factor of eq. 2.47 / eq. 4.1."""
     r2 = (np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)) ** 2
     return r2, np.asarray(loss_factor, dtype=float) ** 2
 
 
-def transmissibility_solid(frequency_hz, resonance_hz, loss_factor):
+def transmissibility_solid(frequency_hz: ArrayLike, resonance_hz: ArrayLike, loss_factor: ArrayLike) -> NDArray[np.float64]:
     r"""Force transmissibility for solid (hysteretic) damping, eq. 2.47 of [1].
 
     .. math:: T_F = \sqrt{\frac{1 + \delta_s^2}{(r^2 - 1)^2 + \delta_s^2}}, \quad r = f/f_{os}
@@ -192,10 +195,10 @@ def transmissibility_solid(frequency_hz, resonance_hz, loss_factor):
     1.0
     """
     r2, eta2 = _ratio2_loss2(frequency_hz, resonance_hz, loss_factor)
-    return np.sqrt((1.0 + eta2) / ((r2 - 1.0) ** 2 + eta2))
+    return cast(NDArray[np.float64], np.sqrt((1.0 + eta2) / ((r2 - 1.0) ** 2 + eta2)))
 
 
-def transmissibility_viscous(frequency_hz, resonance_hz, damping_ratio):
+def transmissibility_viscous(frequency_hz: ArrayLike, resonance_hz: ArrayLike, damping_ratio: ArrayLike) -> NDArray[np.float64]:
     r"""Force transmissibility for viscous damping, eq. 2.49 of [1].
 
     .. math:: T_F = \sqrt{\frac{1 + (2\zeta_s r)^2}{(r^2 - 1)^2 + (2\zeta_s r)^2}}
@@ -225,10 +228,10 @@ def transmissibility_viscous(frequency_hz, resonance_hz, damping_ratio):
     """
     r = np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)
     c2 = (2.0 * np.asarray(damping_ratio, dtype=float) * r) ** 2
-    return np.sqrt((1.0 + c2) / ((r * r - 1.0) ** 2 + c2))
+    return cast(NDArray[np.float64], np.sqrt((1.0 + c2) / ((r * r - 1.0) ** 2 + c2)))
 
 
-def transmissibility_eq_4_1_as_printed(frequency_hz, resonance_hz, loss_factor):
+def transmissibility_eq_4_1_as_printed(frequency_hz: ArrayLike, resonance_hz: ArrayLike, loss_factor: ArrayLike) -> NDArray[np.float64]:
     r"""Eq. 4.1 of [1] exactly as printed (an erratum; for comparison only).
 
     Printed: :math:`T_F = (1+\delta_s^2)^{1/2} / [(f^2/f_{os}^2 - 1)^2 + \delta_s^2]`
@@ -247,7 +250,7 @@ def transmissibility_eq_4_1_as_printed(frequency_hz, resonance_hz, loss_factor):
     return np.sqrt(1.0 + eta2) / ((r2 - 1.0) ** 2 + eta2)
 
 
-def transmissibility_solid_asymptote(frequency_hz, resonance_hz, loss_factor):
+def transmissibility_solid_asymptote(frequency_hz: ArrayLike, resonance_hz: ArrayLike, loss_factor: ArrayLike) -> NDArray[np.float64]:
     r"""High-frequency asymptote of eq. 2.47, eq. 2.50 of [1].
 
     :math:`T_F \approx (f_{os}/f)^2 \sqrt{1 + \delta_s^2}` for :math:`f \gg f_{os}`.
@@ -258,10 +261,10 @@ def transmissibility_solid_asymptote(frequency_hz, resonance_hz, loss_factor):
         Transmissibility [-].
     """
     r = np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)
-    return np.sqrt(1.0 + np.asarray(loss_factor, dtype=float) ** 2) / r**2
+    return cast(NDArray[np.float64], np.sqrt(1.0 + np.asarray(loss_factor, dtype=float) ** 2) / r**2)
 
 
-def transmissibility_viscous_asymptote(frequency_hz, resonance_hz, damping_ratio):
+def transmissibility_viscous_asymptote(frequency_hz: ArrayLike, resonance_hz: ArrayLike, damping_ratio: ArrayLike) -> NDArray[np.float64]:
     r"""High-frequency asymptote of eq. 2.49, eq. 2.51 of [1].
 
     :math:`T_F \approx 2\zeta_s f_{os}/f` for :math:`f \gg f_{os}`. (The exact
@@ -274,16 +277,16 @@ def transmissibility_viscous_asymptote(frequency_hz, resonance_hz, damping_ratio
         Transmissibility [-].
     """
     r = np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)
-    return 2.0 * np.asarray(damping_ratio, dtype=float) / r
+    return cast(NDArray[np.float64], 2.0 * np.asarray(damping_ratio, dtype=float) / r)
 
 
-def peak_transmissibility_solid(loss_factor):
+def peak_transmissibility_solid(loss_factor: ArrayLike) -> NDArray[np.float64]:
     r"""Maximum of eq. 2.47 (at :math:`f = f_{os}`): :math:`\sqrt{1+\delta_s^2}/\delta_s` [-]."""
     eta = np.asarray(loss_factor, dtype=float)
-    return np.sqrt(1.0 + eta**2) / eta
+    return cast(NDArray[np.float64], np.sqrt(1.0 + eta**2) / eta)
 
 
-def peak_transmissibility_viscous(damping_ratio):
+def peak_transmissibility_viscous(damping_ratio: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     r"""Maximum of eq. 2.49 over frequency and where it occurs.
 
     The maximum of :math:`T_F^2` lies at
@@ -306,12 +309,12 @@ def peak_transmissibility_viscous(damping_ratio):
     return transmissibility_viscous(rp, 1.0, z), rp
 
 
-def transmissibility_db(transmissibility):
+def transmissibility_db(transmissibility: ArrayLike) -> NDArray[np.float64]:
     r"""Transmissibility level :math:`20\log_{10} T_F` [dB re 1]."""
-    return 20.0 * np.log10(np.asarray(transmissibility, dtype=float))
+    return cast(NDArray[np.float64], 20.0 * np.log10(np.asarray(transmissibility, dtype=float)))
 
 
-def insertion_loss_db(transmissibility):
+def insertion_loss_db(transmissibility: ArrayLike) -> NDArray[np.float64]:
     r"""Insertion loss of the isolation re rigid mounting, :math:`-20\log_{10} T_F` [dB].
 
     Positive where the floating slab reduces the force on the tunnel floor

@@ -57,10 +57,15 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy import integrate
+
+from reportgen.models.arrays import FloatArray, FloatOrArray
 
 __all__ = [
     "CheckResult",
@@ -123,7 +128,7 @@ class CheckResult:
 # ---------------------------------------------------------------------------
 
 
-def winkler_beta(bending_stiffness, foundation_modulus):
+def winkler_beta(bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray) -> FloatArray:
     r"""Characteristic wavenumber of a beam on a Winkler foundation.
 
     :math:`\beta = (k / 4EI)^{1/4}` (Hetényi 1946, Ch. II, eq. 2 [2]_).
@@ -149,7 +154,7 @@ def winkler_beta(bending_stiffness, foundation_modulus):
             / (4.0 * np.asarray(bending_stiffness, dtype=float))) ** 0.25
 
 
-def winkler_deflection(x, load, bending_stiffness, foundation_modulus):
+def winkler_deflection(x: FloatOrArray, load: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray) -> FloatArray:
     r"""Deflection of an infinite beam on a Winkler foundation under a point load.
 
     .. math::
@@ -188,10 +193,10 @@ def winkler_deflection(x, load, bending_stiffness, foundation_modulus):
     k = np.asarray(foundation_modulus, dtype=float)
     beta = winkler_beta(bending_stiffness, k)
     bx = beta * np.abs(np.asarray(x, dtype=float))
-    return np.asarray(load) * beta / (2.0 * k) * np.exp(-bx) * (np.cos(bx) + np.sin(bx))
+    return cast(FloatArray, np.asarray(load) * beta / (2.0 * k) * np.exp(-bx) * (np.cos(bx) + np.sin(bx)))
 
 
-def winkler_moment(x, load, bending_stiffness, foundation_modulus):
+def winkler_moment(x: FloatOrArray, load: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray) -> FloatArray:
     r"""Bending moment of an infinite beam on a Winkler foundation, point load.
 
     .. math::
@@ -225,7 +230,7 @@ def winkler_moment(x, load, bending_stiffness, foundation_modulus):
     """
     beta = winkler_beta(bending_stiffness, foundation_modulus)
     bx = beta * np.abs(np.asarray(x, dtype=float))
-    return np.asarray(load) / (4.0 * beta) * np.exp(-bx) * (np.cos(bx) - np.sin(bx))
+    return cast(FloatArray, np.asarray(load) / (4.0 * beta) * np.exp(-bx) * (np.cos(bx) - np.sin(bx)))
 
 
 # ---------------------------------------------------------------------------
@@ -233,7 +238,7 @@ def winkler_moment(x, load, bending_stiffness, foundation_modulus):
 # ---------------------------------------------------------------------------
 
 
-def axle_positions(axle_spacing, truck_centres, car_length, n_cars):
+def axle_positions(axle_spacing: FloatOrArray, truck_centres: FloatOrArray, car_length: FloatOrArray, n_cars: int) -> FloatArray:
     r"""Axle positions of a train of identical two-truck, two-axle cars.
 
     Each car of length :math:`L_c` carries two trucks whose centres are
@@ -275,16 +280,16 @@ def axle_positions(axle_spacing, truck_centres, car_length, n_cars):
                        half + 0.5 * truck_centres - 0.5 * axle_spacing,
                        half + 0.5 * truck_centres + 0.5 * axle_spacing])
     pos = (np.arange(n_cars)[:, None] * car_length + in_car[None, :]).ravel()
-    return np.sort(pos)
+    return cast(FloatArray, np.sort(pos))
 
 
-def _wheel_loads(axle_loads, n_axles):
+def _wheel_loads(axle_loads: FloatOrArray, n_axles: int) -> FloatArray:
     loads = np.broadcast_to(np.asarray(axle_loads, dtype=float), (n_axles,))
     return 0.5 * loads
 
 
-def train_deflection(x, positions, axle_loads, bending_stiffness,
-                     foundation_modulus):
+def train_deflection(x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrArray, bending_stiffness: FloatOrArray,
+                     foundation_modulus: FloatOrArray) -> FloatArray:
     r"""Rail deflection under a train: superposition of Hetényi point loads.
 
     :math:`w(x) = \sum_i w_H(x - x_i; P_i)` with the wheel load
@@ -321,11 +326,11 @@ def train_deflection(x, positions, axle_loads, bending_stiffness,
     wheels = _wheel_loads(axle_loads, positions.size)
     xx = np.asarray(x, dtype=float)
     d = xx[..., None] - positions
-    return np.sum(winkler_deflection(d, wheels, bending_stiffness,
-                                     foundation_modulus), axis=-1)
+    return cast(FloatArray, np.sum(winkler_deflection(d, wheels, bending_stiffness,
+                                     foundation_modulus), axis=-1))
 
 
-def train_moment(x, positions, axle_loads, bending_stiffness, foundation_modulus):
+def train_moment(x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray) -> FloatArray:
     r"""Rail bending moment under a train (superposition, Hetényi 1946 [2]_).
 
     :math:`M(x) = \sum_i M_H(x - x_i; Q_i/2)` with :math:`M_H` from
@@ -360,8 +365,8 @@ def train_moment(x, positions, axle_loads, bending_stiffness, foundation_modulus
     positions = np.atleast_1d(np.asarray(positions, dtype=float))
     wheels = _wheel_loads(axle_loads, positions.size)
     d = np.asarray(x, dtype=float)[..., None] - positions
-    return np.sum(winkler_moment(d, wheels, bending_stiffness,
-                                 foundation_modulus), axis=-1)
+    return cast(FloatArray, np.sum(winkler_moment(d, wheels, bending_stiffness,
+                                 foundation_modulus), axis=-1))
 
 
 def train_extremes(positions, axle_loads, bending_stiffness, foundation_modulus,
@@ -415,7 +420,7 @@ def train_extremes(positions, axle_loads, bending_stiffness, foundation_modulus,
             "min_moment": m[imin], "x_min_moment": x[imin]}
 
 
-def bending_stress(moment, section_modulus):
+def bending_stress(moment: FloatOrArray, section_modulus: FloatOrArray) -> FloatArray:
     r"""Extreme-fibre bending stress :math:`\sigma = M/Z` (engineering beam theory).
 
     Parameters
@@ -435,7 +440,7 @@ def bending_stress(moment, section_modulus):
     >>> float(bending_stress(1.0e4, 2.0e-4))
     50000000.0
     """
-    return np.asarray(moment, dtype=float) / np.asarray(section_modulus, dtype=float)
+    return cast(FloatArray, np.asarray(moment, dtype=float) / np.asarray(section_modulus, dtype=float))
 
 
 # ---------------------------------------------------------------------------
@@ -443,7 +448,7 @@ def bending_stress(moment, section_modulus):
 # ---------------------------------------------------------------------------
 
 
-def series_stiffness(*stiffnesses):
+def series_stiffness(*stiffnesses: ArrayLike) -> FloatArray:
     r"""Stiffness of springs in series, :math:`1/k = \sum_i 1/k_i`.
 
     ``numpy.inf`` is allowed (rigid element).
@@ -463,11 +468,11 @@ def series_stiffness(*stiffnesses):
     >>> float(series_stiffness(2.0, 2.0)), float(series_stiffness(3.0, np.inf))
     (1.0, 3.0)
     """
-    return 1.0 / sum(1.0 / np.asarray(k, dtype=float) for k in stiffnesses)
+    return cast(FloatArray, 1.0 / sum(1.0 / np.asarray(k, dtype=float) for k in stiffnesses))
 
 
-def floating_tie_foundation_modulus(fastener_stiffness, pad_stiffness_per_tie,
-                                    tie_spacing, rails_per_tie=2):
+def floating_tie_foundation_modulus(fastener_stiffness: FloatOrArray, pad_stiffness_per_tie: FloatOrArray,
+                                    tie_spacing: FloatOrArray, rails_per_tie: int=2) -> FloatArray:
     r"""Foundation modulus of one rail on floating ties (static).
 
     Fastener and tie pad act in series; the tie mass does not enter a static
@@ -510,9 +515,9 @@ def floating_tie_foundation_modulus(fastener_stiffness, pad_stiffness_per_tie,
     return series_stiffness(fastener_stiffness, k_pad)
 
 
-def two_layer_effective_modulus(k, fastener_stiffness, slab_bending_stiffness,
-                                slab_width, slab_support_stiffness,
-                                width_fraction=0.5):
+def two_layer_effective_modulus(k: FloatOrArray, fastener_stiffness: FloatOrArray, slab_bending_stiffness: FloatOrArray,
+                                slab_width: FloatOrArray, slab_support_stiffness: FloatOrArray,
+                                width_fraction: FloatOrArray=0.5) -> FloatArray:
     r"""Wavenumber-dependent support of the rail by fasteners on a slab beam.
 
     Static (:math:`\omega = 0`) limit of the chained rail-slab model of [1]_
@@ -556,7 +561,7 @@ def two_layer_effective_modulus(k, fastener_stiffness, slab_bending_stiffness,
         return series_stiffness(fastener_stiffness, slab)
 
 
-def _inverse_ft_even(fun, x, upper):
+def _inverse_ft_even(fun: Callable[[float], float], x: FloatOrArray, upper: float) -> FloatArray:
     """(1/pi) * int_0^upper fun(u) cos(u x) du for each x (QUADPACK QAGS/QAWO).
 
     ``fun`` must be negligible beyond ``upper``. The absolute tolerance is set
@@ -574,10 +579,12 @@ def _inverse_ft_even(fun, x, upper):
             val = integrate.quad(fun, 0.0, upper, weight="cos", wvar=xi,
                                  limit=2000, epsabs=eps, epsrel=1e-12)[0]
         out[idx] = val / np.pi
-    return out if out.ndim else float(out)
+    return cast(FloatArray, out if out.ndim else float(out))
 
 
-def _two_layer(x, load, ei, k_r, d, width, k_s, chi, moment):
+def _two_layer(
+    x: FloatOrArray, load: float, ei: float, k_r: float, d: float, width: float, k_s: float, chi: float, moment: bool
+) -> FloatOrArray:
     """Two-layer static response = Hetényi reference + numerical correction.
 
     The reference is Hetényi's beam on the large-k limit of k_eff (K_r), or,
@@ -598,7 +605,7 @@ def _two_layer(x, load, ei, k_r, d, width, k_s, chi, moment):
         return ref if ref.ndim else float(ref)  # reference is exact
     scale = float(winkler_beta(ei_ref, k_ref))
 
-    def corr(u):
+    def corr(u: float) -> float:
         kk = u * scale
         slab = chi * width * (d * kk**4 + k_s)
         k_eff = k_r * slab / (k_r + slab)
@@ -612,9 +619,9 @@ def _two_layer(x, load, ei, k_r, d, width, k_s, chi, moment):
     return ref + float(load) * scale * val
 
 
-def two_layer_rail_deflection(x, load, rail_bending_stiffness, fastener_stiffness,
-                              slab_bending_stiffness, slab_width,
-                              slab_support_stiffness, width_fraction=0.5):
+def two_layer_rail_deflection(x: FloatOrArray, load: float, rail_bending_stiffness: float, fastener_stiffness: float,
+                              slab_bending_stiffness: float, slab_width: float,
+                              slab_support_stiffness: float, width_fraction: float = 0.5) -> FloatOrArray:
     r"""Static rail deflection of the two-layer rail–fastener–slab model.
 
     Exact inverse Fourier transform (convention of eq. 2.10 of [1]_) at
@@ -670,9 +677,9 @@ def two_layer_rail_deflection(x, load, rail_bending_stiffness, fastener_stiffnes
                       width_fraction, moment=False)
 
 
-def two_layer_rail_moment(x, load, rail_bending_stiffness, fastener_stiffness,
-                          slab_bending_stiffness, slab_width,
-                          slab_support_stiffness, width_fraction=0.5):
+def two_layer_rail_moment(x: FloatOrArray, load: float, rail_bending_stiffness: float, fastener_stiffness: float,
+                          slab_bending_stiffness: float, slab_width: float,
+                          slab_support_stiffness: float, width_fraction: float = 0.5) -> FloatOrArray:
     r"""Static rail bending moment of the two-layer model (exact inverse FT).
 
     :math:`M = -E_rI_r\,w_r''`, hence
@@ -724,7 +731,7 @@ def two_layer_rail_moment(x, load, rail_bending_stiffness, fastener_stiffness,
 # ---------------------------------------------------------------------------
 
 
-def air_layer_stiffness(gap_depth, pressure=P_ATM, gamma=GAMMA_AIR):
+def air_layer_stiffness(gap_depth: FloatOrArray, pressure: FloatOrArray=P_ATM, gamma: FloatOrArray=GAMMA_AIR) -> FloatArray:
     r"""Stiffness per unit area of a sealed air layer trapped under a slab.
 
     Adiabatic compression of an enclosed layer of depth :math:`d` by a uniform
@@ -754,11 +761,11 @@ def air_layer_stiffness(gap_depth, pressure=P_ATM, gamma=GAMMA_AIR):
     >>> float(air_layer_stiffness(0.05))
     2837100.0
     """
-    return gamma * pressure / np.asarray(gap_depth, dtype=float)
+    return cast(FloatArray, gamma * pressure / np.asarray(gap_depth, dtype=float))
 
 
-def support_stiffness_with_air(support_stiffness, gap_depth, pressure=P_ATM,
-                               gamma=GAMMA_AIR):
+def support_stiffness_with_air(support_stiffness: FloatOrArray, gap_depth: FloatOrArray, pressure: FloatOrArray=P_ATM,
+                               gamma: FloatOrArray=GAMMA_AIR) -> FloatArray:
     r"""Slab support stiffness per area including the entrained air (§4 of [1]_).
 
     Pads and air act in parallel: :math:`K_s = K_{pad} + \gamma p_0/d`
@@ -785,11 +792,11 @@ def support_stiffness_with_air(support_stiffness, gap_depth, pressure=P_ATM,
     >>> float(support_stiffness_with_air(1.0e7, np.inf))
     10000000.0
     """
-    return np.asarray(support_stiffness, dtype=float) + air_layer_stiffness(
-        gap_depth, pressure, gamma)
+    return cast(FloatArray, np.asarray(support_stiffness, dtype=float) + air_layer_stiffness(
+        gap_depth, pressure, gamma))
 
 
-def mass_for_resonance(stiffness, resonance_frequency):
+def mass_for_resonance(stiffness: FloatOrArray, resonance_frequency: FloatOrArray) -> FloatArray:
     r"""Mass needed for a target rigid-body resonance, :math:`m = k/(2\pi f_0)^2`.
 
     Inverse of eq. 2.5b of [1]_, :math:`\omega_{os} = \sqrt{K_s/\rho_s}`;

@@ -58,9 +58,12 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any, cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 
+from reportgen.models.arrays import FloatArray, FloatOrArray
 from reportgen.models.parameters import SlabParameters
 
 __all__ = [
@@ -75,7 +78,7 @@ _GX = 0.5 * (_GX + 1.0)
 _GW = 0.5 * _GW
 
 
-def _hermite(xi, h):
+def _hermite(xi: FloatOrArray, h: FloatOrArray) -> Any:
     """Hermite cubic shape functions and y-derivatives on an element of length h.
 
     Returns arrays (..., 4) for N, dN/dy, d2N/dy2.
@@ -112,9 +115,9 @@ class StripModeSet:
     psi_y0: np.ndarray
 
     @property
-    def lam(self):
+    def lam(self) -> FloatArray:
         """:math:`\\lambda_j = \\gamma_j^4 + k_x^4 = \\alpha_j^4` [m^-4] (eq. B.5)."""
-        return self.gamma4 + self.kx[:, None] ** 4
+        return cast(FloatArray, self.gamma4 + self.kx[:, None] ** 4)
 
 
 class StripModes:
@@ -142,7 +145,7 @@ class StripModes:
     [ 0.      0.      4.73    7.8532 10.9956]
     """
 
-    def __init__(self, slab: SlabParameters, n_elements: int = 24):
+    def __init__(self, slab: SlabParameters, n_elements: int = 24) -> None:
         if n_elements < 2:
             raise ValueError("n_elements must be >= 2")
         self.slab = slab
@@ -193,7 +196,7 @@ class StripModes:
         self._y0_shape = self._shape_row(np.atleast_1d(float(slab.rail_position)))[0]
 
     # ------------------------------------------------------------------
-    def _shape_row(self, y):
+    def _shape_row(self, y: FloatOrArray) -> FloatArray:
         """Row vectors (n_y, n_dof) mapping nodal dofs to psi(y)."""
         y = np.asarray(y, dtype=float)
         if np.any(y < -1e-12 * self.width) or np.any(y > self.width * (1 + 1e-12)):
@@ -204,9 +207,9 @@ class StripModes:
         rows = np.zeros((y.size, self.n_dof))
         idx = 2 * e[:, None] + np.arange(4)[None, :]
         np.put_along_axis(rows, idx, n, axis=1)
-        return rows
+        return cast(FloatArray, rows)
 
-    def solve(self, kx) -> StripModeSet:
+    def solve(self, kx: ArrayLike) -> StripModeSet:
         """Cross-modes at one or many wavenumbers (eq. B.3, B.4, 2.8b).
 
         Parameters
@@ -220,12 +223,12 @@ class StripModes:
         StripModeSet
             ``gamma4`` [m^-4], ``psi_y0`` [-] and nodal ``dofs``.
         """
-        kx = np.abs(np.atleast_1d(np.asarray(kx, dtype=float)))
-        k2 = kx[:, None, None] ** 2
+        k = np.abs(np.atleast_1d(np.asarray(kx, dtype=float)))
+        k2 = k[:, None, None] ** 2
         A = self._A2[None] - self.mu * k2 * self._AC[None] + 2 * (1 - self.mu) * k2 * self._A1[None]
         ev, u = np.linalg.eigh(A)
         v = np.einsum("ij,kjm->kim", self._linv.T, u) * np.sqrt(self.width)
-        zero = kx == 0.0
+        zero = k == 0.0
         if np.any(zero):
             v[zero, :, :2] = self._rigid[None]
             ev[zero, :2] = 0.0
@@ -236,13 +239,13 @@ class StripModes:
         sj = np.where(v[:, 0, 1:] > 0, -1.0, 1.0)
         v[:, :, 1:] *= sj[:, None, :]
         psi0 = np.einsum("i,kim->km", self._y0_shape, v)
-        return StripModeSet(kx=kx, gamma4=ev, dofs=v, psi_y0=psi0)
+        return StripModeSet(kx=k, gamma4=ev, dofs=v, psi_y0=psi0)
 
-    def gamma4(self, kx):
+    def gamma4(self, kx: ArrayLike) -> FloatArray:
         """:math:`\\gamma_j^4(k_x)` of eq. B.3/B.5 [m^-4], shape (n_k, n_modes)."""
-        return self.solve(kx).gamma4
+        return cast(FloatArray, self.solve(kx).gamma4)
 
-    def psi_at(self, modes: StripModeSet, y):
+    def psi_at(self, modes: StripModeSet, y: ArrayLike) -> FloatArray:
         """Mode shapes on a y grid.
 
         Parameters
@@ -258,14 +261,14 @@ class StripModes:
             :math:`\\psi_j(y; k_x)` [-], normalised by eq. 2.8b.
         """
         rows = self._shape_row(np.atleast_1d(y))
-        return np.einsum("yi,kim->kym", rows, modes.dofs)
+        return cast(FloatArray, np.einsum("yi,kim->kym", rows, modes.dofs))
 
-    def cut_on_frequencies(self):
+    def cut_on_frequencies(self) -> FloatArray:
         """Exact cut-on frequencies of every mode [rad/s]; see :func:`cut_on_frequencies`."""
         return cut_on_frequencies(self.slab, self.gamma4(0.0)[0])
 
 
-def cut_on_frequencies(slab: SlabParameters, gamma4_at_zero):
+def cut_on_frequencies(slab: SlabParameters, gamma4_at_zero: ArrayLike) -> FloatArray:
     """Exact cut-on (kx = 0) frequencies :math:`\\omega_{ns}` [rad/s].
 
     :math:`\\omega_{ns}^2 = (D\\gamma_n^4(0) + K_s)/\\rho_s`, the exact form of
@@ -283,4 +286,4 @@ def cut_on_frequencies(slab: SlabParameters, gamma4_at_zero):
         [rad/s].
     """
     g4 = np.maximum(np.asarray(gamma4_at_zero, dtype=float), 0.0)
-    return np.sqrt((slab.bending_stiffness * g4 + slab.support_stiffness) / slab.mass_per_area)
+    return cast(FloatArray, np.sqrt((slab.bending_stiffness * g4 + slab.support_stiffness) / slab.mass_per_area))

@@ -51,9 +51,13 @@ References
 
 from __future__ import annotations
 
+from typing import Literal, cast
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from reportgen.models import rail as rail_model
+from reportgen.models.arrays import FloatArray, FloatOrArray
 from reportgen.models.parameters import RailParameters, SlabParameters
 from reportgen.models.strip_modes import cut_on_frequencies
 
@@ -76,7 +80,7 @@ __all__ = [
 # ---------------------------------------------------------------------------
 
 
-def tie_mass(density, depth, length, width):
+def tie_mass(density: ArrayLike, depth: ArrayLike, length: ArrayLike, width: ArrayLike) -> FloatArray:
     r"""Mass of a prismatic tie, :math:`m = \rho\, h\, \ell\, b`.
 
     Parameters
@@ -100,13 +104,13 @@ def tie_mass(density, depth, length, width):
     >>> float(tie_mass(2400.0, 0.25, 2.5, 0.3))
     450.0
     """
-    return (np.asarray(density, dtype=float) * np.asarray(depth, dtype=float)
-            * np.asarray(length, dtype=float) * np.asarray(width, dtype=float))
+    return (cast(FloatArray, np.asarray(density, dtype=float) * np.asarray(depth, dtype=float)
+            * np.asarray(length, dtype=float) * np.asarray(width, dtype=float)))
 
 
-def smeared_tie_parameters(tie_length, tie_width, tie_spacing, tie_mass,
-                           tie_bending_stiffness, pad_stiffness_per_tie,
-                           pad_loss_factor, rail_position, poisson_ratio=0.0):
+def smeared_tie_parameters(tie_length: float, tie_width: float, tie_spacing: float, tie_mass: float,
+                           tie_bending_stiffness: float, pad_stiffness_per_tie: float,
+                           pad_loss_factor: float, rail_position: float, poisson_ratio: float = 0.0) -> SlabParameters:
     r"""Smear discrete floating ties into the orthotropic plate of §2.10 of [1]_.
 
     .. math::
@@ -176,7 +180,7 @@ def smeared_tie_parameters(tie_length, tie_width, tie_spacing, tie_mass,
 # ---------------------------------------------------------------------------
 
 
-def free_free_beam_roots(n):
+def free_free_beam_roots(n: int) -> FloatArray:
     r"""Roots :math:`\gamma_m L` of :math:`\cos\gamma L \cosh\gamma L = 1`.
 
     Elastic modes of a free–free Bernoulli–Euler beam, :math:`m = 1 \dots n`
@@ -207,10 +211,10 @@ def free_free_beam_roots(n):
         x = x - step
         if np.all(np.abs(step) < 1e-15 * x):
             break
-    return x
+    return cast(FloatArray, x)
 
 
-def cross_mode_wavenumbers(width, n_elastic, include_rocking=True):
+def cross_mode_wavenumbers(width: float, n_elastic: int, include_rocking: bool = True) -> FloatArray:
     r"""Cross-mode wavenumbers :math:`\gamma` at :math:`k_x = 0` (§2.10 of [1]_).
 
     Order: translation (:math:`\gamma = 0`), rocking (:math:`\gamma = 0`, only
@@ -237,10 +241,10 @@ def cross_mode_wavenumbers(width, n_elastic, include_rocking=True):
     [0.0, 0.0, 2.365, 3.9266]
     """
     rigid = [0.0, 0.0] if include_rocking else [0.0]
-    return np.concatenate([rigid, free_free_beam_roots(n_elastic) / width])
+    return cast(FloatArray, np.concatenate([rigid, free_free_beam_roots(n_elastic) / width]))
 
 
-def _free_free_shape(y, gl, width):
+def _free_free_shape(y: ArrayLike, gl: float, width: float) -> FloatArray:
     """Free-free elastic mode, normalised to int_0^L psi^2 dy = L, psi(0) = 2."""
     s = np.asarray(y, dtype=float) / width  # 0..1
     x = gl
@@ -251,10 +255,10 @@ def _free_free_shape(y, gl, width):
     one_minus = (np.cos(x) - np.sin(x) - em) * 2.0 * np.exp(x * (s - 1.0)) / (
         1.0 - em**2 - 2.0 * np.sin(x) * em)
     hyper = 0.5 * (one_minus + (1.0 + sigma) * np.exp(-x * s))
-    return np.cos(x * s) - sigma * np.sin(x * s) + hyper
+    return cast(FloatArray, np.cos(x * s) - sigma * np.sin(x * s) + hyper)
 
 
-def cross_mode_shapes(y, width, n_elastic, include_rocking=True):
+def cross_mode_shapes(y: ArrayLike, width: float, n_elastic: int, include_rocking: bool = True) -> FloatArray:
     r"""Cross-mode shapes :math:`\psi_n(y)` at :math:`k_x = 0`, norm :math:`L`.
 
     Normalised as eq. 2.8b of [1]_, :math:`\int_0^L \psi_n^2 dy = L`:
@@ -293,10 +297,10 @@ def cross_mode_shapes(y, width, n_elastic, include_rocking=True):
         shapes.append(np.sqrt(3.0) * (2.0 * y / width - 1.0))
     for gl in free_free_beam_roots(n_elastic):
         shapes.append(_free_free_shape(y, gl, width))
-    return np.stack(shapes)
+    return cast(FloatArray, np.stack(shapes))
 
 
-def tie_cross_modes(ties, n_elastic=3, include_rocking=True):
+def tie_cross_modes(ties: SlabParameters, n_elastic: int = 3, include_rocking: bool = True) -> dict[str, FloatArray]:
     r"""Cross-modes of smeared ties at :math:`k_x = 0` (§2.10 of [1]_).
 
     Parameters
@@ -332,7 +336,7 @@ def tie_cross_modes(ties, n_elastic=3, include_rocking=True):
 # ---------------------------------------------------------------------------
 
 
-def _tie_denominator(omega, ties, gamma):
+def _tie_denominator(omega: ArrayLike, ties: SlabParameters, gamma: ArrayLike) -> FloatArray:
     omega_os2 = ties.support_stiffness / ties.mass_per_area
     w2 = np.asarray(omega, dtype=float)[..., None] ** 2
     g4 = np.asarray(gamma, dtype=float) ** 4
@@ -340,7 +344,7 @@ def _tie_denominator(omega, ties, gamma):
             + ties.support_loss_factor**2)
 
 
-def eq_2_56_force_spectrum(kx, omega, rail, ties, gamma, psi_y0):
+def eq_2_56_force_spectrum(kx: FloatOrArray, omega: FloatOrArray, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike) -> FloatArray:
     r"""Wavenumber spectrum of the tie-pad force per mode, eq. 2.56 of [1]_.
 
     .. math::
@@ -392,10 +396,10 @@ def eq_2_56_force_spectrum(kx, omega, rail, ties, gamma, psi_y0):
                       - omega**2) ** 2
     rail_part = omega_or2**2 * (1.0 + rail.fastener_loss_factor**2) / rail_den
     tie_part = (1.0 + ties.support_loss_factor**2) / _tie_denominator(omega, ties, gamma)
-    return rail_part[..., None] * np.asarray(psi_y0, dtype=float) ** 2 * tie_part
+    return cast(FloatArray, rail_part[..., None] * np.asarray(psi_y0, dtype=float) ** 2 * tie_part)
 
 
-def eq_2_57_integrated_spectrum(omega, rail, ties, gamma, psi_y0):
+def eq_2_57_integrated_spectrum(omega: ArrayLike, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike) -> FloatArray:
     r"""Integrated spectrum of the tie-pad force, eq. 2.57 of [1]_.
 
     .. math::
@@ -433,10 +437,13 @@ def eq_2_57_integrated_spectrum(omega, rail, ties, gamma, psi_y0):
     integral = rail_model.rail_wavenumber_integral(rail_model.kappa1(rail), rail.fastener_loss_factor)
     num = ((1.0 + ties.support_loss_factor**2) * (1.0 + rail.fastener_loss_factor**2)
            * ties.width * np.asarray(psi_y0, dtype=float) ** 2)
-    return np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1) * integral
+    return cast(FloatArray, np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1) * integral)
 
 
-def eq_2_58_integrated_spectrum(omega, rail, ties, gamma, psi_y0, form="published"):
+def eq_2_58_integrated_spectrum(
+    omega: ArrayLike, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike,
+    form: Literal["published", "corrected"] = "published",
+) -> FloatArray:
     r"""Integrated spectrum of the tie-pad force, eq. 2.58 of [1]_ (:math:`\delta_r<1`).
 
     .. math::
@@ -477,10 +484,12 @@ def eq_2_58_integrated_spectrum(omega, rail, ties, gamma, psi_y0, form="publishe
     factor = rail_model.rail_wavenumber_integral(rail_model.kappa1(rail), form="published")
     num = ((1.0 + ties.support_loss_factor**2) * ties.width
            * np.asarray(psi_y0, dtype=float) ** 2 * factor)
-    return np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1)
+    return cast(FloatArray, np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1))
 
 
-def eq_2_59_second_factor(width, kappa1, form="published"):
+def eq_2_59_second_factor(
+    width: ArrayLike, kappa1: ArrayLike, form: Literal["published", "delta0"] = "published"
+) -> FloatArray:
     r"""The "second term" of eq. 2.59 of [1]_, :math:`L(\kappa_1/64)^{1/4}`.
 
     §2.10 of [1]_ says it is "approximately equal to two for typical
@@ -517,11 +526,11 @@ def eq_2_59_second_factor(width, kappa1, form="published"):
     >>> round(float(eq_2_59_second_factor(10 * ft, 0.041 / ft**4, "delta0")), 4)
     1.1932
     """
-    return np.asarray(width, dtype=float) * rail_model.rail_wavenumber_integral(kappa1, form=form)
+    return cast(FloatArray, np.asarray(width, dtype=float) * rail_model.rail_wavenumber_integral(kappa1, form=form))
 
 
-def eq_2_59_integrated_spectrum(omega, omega_os, delta_s, width, kappa1,
-                                form="published"):
+def eq_2_59_integrated_spectrum(omega: ArrayLike, omega_os: float, delta_s: float, width: ArrayLike, kappa1: ArrayLike,
+                                form: Literal["published", "delta0"] = "published") -> FloatArray:
     r"""First-cross-mode integrated spectrum of the ties, eq. 2.59 of [1]_.
 
     .. math::

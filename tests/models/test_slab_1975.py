@@ -239,7 +239,9 @@ def test_nonresonant_chained_closed_form_vs_quad(case1, ratio):
     rail, slab = case1
     ks, ds, L = slab.support_stiffness, slab.support_loss_factor, slab.width
     w = ratio * slab_wos(slab)
-    f = lambda k: _integrand_2_35(k, w, rail, slab)
+    def f(k):
+        return _integrand_2_35(k, w, rail, slab)
+
     v = 2 * quad(f, 0, 50.0, limit=2000, epsabs=0, epsrel=1e-10)[0] + 2 * quad(f, 50.0, np.inf)[0]
     expected = ks**2 * (1 + ds**2) * L * v / (2 * np.pi)  # eq. 2.34
     assert float(m.nonresonant_integrated_spectrum_chained(w, rail, slab)) == pytest.approx(expected, rel=1e-7)
@@ -441,7 +443,9 @@ def test_rail_impedance_coupled_below_slab_resonance_vs_quad(case1, w):
     b = rail.mass_per_length / (slab.width * slab.mass_per_area)
     kr4 = k1 * (w**2 / wor2 - 1)
     a4 = k2 * (w**2 - slab_wos(slab) ** 2) / wor2
-    f = lambda k: (k**4 - a4 + k2 * b) / ((k**4 - kr4) * (k**4 - a4 + k2 * b) - k1 * k2 * b)
+    def f(k):
+        return (k**4 - a4 + k2 * b) / ((k**4 - kr4) * (k**4 - a4 + k2 * b) - k1 * k2 * b)
+
     xi = 2 * quad(f, 0, np.inf, limit=400, epsabs=0, epsrel=1e-10)[0] / (2 * np.pi * ei)
     z = 1j / (w * xi)
     got = complex(m.rail_impedance_first_mode(w, rail, slab))
@@ -461,7 +465,9 @@ def _exact_pf_impedance(w, rail, slab):
     kr4 = k1 * (w**2 / wor2 - 1)
     s4 = k2 * (w**2 - slab_wos(slab) ** 2) / wor2 - k2 * b
     u1, u2 = np.roots([1.0, -(kr4 + s4), kr4 * s4 - k1 * k2 * b])
-    g = lambda u: np.sqrt(2) if u < 0 else (1j - 1)
+    def g(u):
+        return np.sqrt(2) if u < 0 else (1j - 1)
+
     # B1/D = (u - s4)/((u-u1)(u-u2)) = A1/(u-u1) + A2/(u-u2)
     a1, a2 = (u1 - s4) / (u1 - u2), (u2 - s4) / (u2 - u1)
     xi = (a1 * g(u1) / abs(u1) ** 0.75 + a2 * g(u2) / abs(u2) ** 0.75) / (4 * ei)

@@ -15,11 +15,12 @@ References
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import NamedTuple, cast
 
 import numpy as np
 
 from reportgen.models import rail as rail_model
+from reportgen.models.arrays import FloatArray, FloatOrArray
 from reportgen.models.cross_modes_1975 import cross_wavenumber4_coefficients
 from reportgen.models.parameters import RailParameters, SlabParameters
 
@@ -61,7 +62,7 @@ class DerivedParameters(NamedTuple):
     beta: float
 
 
-def slab_resonance_frequency(support_stiffness, mass_per_area):
+def slab_resonance_frequency(support_stiffness: FloatOrArray, mass_per_area: FloatOrArray) -> FloatArray:
     r"""Rigid-body resonance of the slab on its supports, eq. 2.5b of [1].
 
     :math:`\omega_{os} = \sqrt{K_s/\rho_s}`.
@@ -83,10 +84,10 @@ def slab_resonance_frequency(support_stiffness, mass_per_area):
     >>> float(slab_resonance_frequency(9.0e6, 1000.0))
     94.86832980505137
     """
-    return np.sqrt(np.asarray(support_stiffness, dtype=float) / np.asarray(mass_per_area, dtype=float))
+    return cast(FloatArray, np.sqrt(np.asarray(support_stiffness, dtype=float) / np.asarray(mass_per_area, dtype=float)))
 
 
-def slab_wavenumber_parameter(omega_or, omega_os, support_stiffness, bending_stiffness):
+def slab_wavenumber_parameter(omega_or: FloatOrArray, omega_os: FloatOrArray, support_stiffness: FloatOrArray, bending_stiffness: FloatOrArray) -> FloatArray:
     r"""Slab parameter :math:`\kappa_2`, eq. 2.5c of [1].
 
     .. math:: \kappa_2 = \left(\frac{\omega_{or}}{\omega_{os}}\right)^2 \frac{K_s}{D}
@@ -117,10 +118,10 @@ def slab_wavenumber_parameter(omega_or, omega_os, support_stiffness, bending_sti
     20.0
     """
     ratio2 = (np.asarray(omega_or, dtype=float) / np.asarray(omega_os, dtype=float)) ** 2
-    return ratio2 * np.asarray(support_stiffness, dtype=float) / np.asarray(bending_stiffness, dtype=float)
+    return cast(FloatArray, ratio2 * np.asarray(support_stiffness, dtype=float) / np.asarray(bending_stiffness, dtype=float))
 
 
-def slab_wavenumber_parameter_appendix_a(mass_per_area, omega_or, bending_stiffness):
+def slab_wavenumber_parameter_appendix_a(mass_per_area: FloatOrArray, omega_or: FloatOrArray, bending_stiffness: FloatOrArray) -> FloatArray:
     r"""Slab parameter in the form of Appendix A of [1]: :math:`\kappa_2 = \rho_s\omega_{or}^2/D`.
 
     Equal to eq. 2.5c whenever :math:`K_s = \rho_s\omega_{os}^2` (eq. 2.5b).
@@ -144,11 +145,11 @@ def slab_wavenumber_parameter_appendix_a(mass_per_area, omega_or, bending_stiffn
     >>> float(slab_wavenumber_parameter_appendix_a(2000.0, 100.0, 1.0e6))
     20.0
     """
-    return (np.asarray(mass_per_area, dtype=float) * np.asarray(omega_or, dtype=float) ** 2
-            / np.asarray(bending_stiffness, dtype=float))
+    return (cast(FloatArray, np.asarray(mass_per_area, dtype=float) * np.asarray(omega_or, dtype=float) ** 2
+            / np.asarray(bending_stiffness, dtype=float)))
 
 
-def mass_ratio(rail_mass_per_length, slab_mass_per_area, width):
+def mass_ratio(rail_mass_per_length: FloatOrArray, slab_mass_per_area: FloatOrArray, width: FloatOrArray) -> FloatArray:
     r"""Rail-to-slab mass ratio :math:`\beta = \rho_r/(L\rho_s)`, eq. 2.13b of [1].
 
     Parameters
@@ -170,8 +171,8 @@ def mass_ratio(rail_mass_per_length, slab_mass_per_area, width):
     >>> float(mass_ratio(34.0, 150.0, 10.0))  # Appendix A in lb and ft: 0.0226
     0.02266666666666667
     """
-    return (np.asarray(rail_mass_per_length, dtype=float)
-            / (np.asarray(width, dtype=float) * np.asarray(slab_mass_per_area, dtype=float)))
+    return (cast(FloatArray, np.asarray(rail_mass_per_length, dtype=float)
+            / (np.asarray(width, dtype=float) * np.asarray(slab_mass_per_area, dtype=float))))
 
 
 def derived_parameters(rail: RailParameters, slab: SlabParameters) -> DerivedParameters:
@@ -202,7 +203,7 @@ def derived_parameters(rail: RailParameters, slab: SlabParameters) -> DerivedPar
     )
 
 
-def coupling_separation(kappa1, kappa2, beta, psi=1.0):
+def coupling_separation(kappa1: FloatOrArray, kappa2: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray=1.0) -> FloatArray:
     r"""Minimum separation of the coupled dispersion curves, eq. C.17 of [1].
 
     .. math:: \Delta_n = |\Lambda - 2\lambda_r|_{min} = 2\sqrt{\kappa_1\kappa_2\beta}\,\psi_n(y_0)
@@ -233,10 +234,10 @@ def coupling_separation(kappa1, kappa2, beta, psi=1.0):
     >>> round(float(coupling_separation(0.0410, 0.0430, 0.0226)), 5)  # ft^-4 in, ft^-4 out
     0.01262
     """
-    return 2.0 * np.sqrt(np.asarray(kappa1) * np.asarray(kappa2) * np.asarray(beta)) * np.asarray(psi)
+    return cast(FloatArray, 2.0 * np.sqrt(np.asarray(kappa1) * np.asarray(kappa2) * np.asarray(beta)) * np.asarray(psi))
 
 
-def coupling_separation_as_printed(kappa1, kappa2, beta, psi=1.0):
+def coupling_separation_as_printed(kappa1: FloatOrArray, kappa2: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray=1.0) -> FloatArray:
     r"""Eq. 2.13a of [1] as printed: :math:`\Delta_n = 2\sqrt{\kappa_1\kappa_2}\,\beta\,\psi_n(y_0)`.
 
     Dimensionally valid but not the root separation of eq. C.10c; kept for
@@ -252,10 +253,10 @@ def coupling_separation_as_printed(kappa1, kappa2, beta, psi=1.0):
     >>> round(float(coupling_separation_as_printed(0.0410, 0.0430, 0.0226)), 6)
     0.001898
     """
-    return 2.0 * np.sqrt(np.asarray(kappa1) * np.asarray(kappa2)) * np.asarray(beta) * np.asarray(psi)
+    return cast(FloatArray, 2.0 * np.sqrt(np.asarray(kappa1) * np.asarray(kappa2)) * np.asarray(beta) * np.asarray(psi))
 
 
-def slab_alpha4(omega, omega_os, omega_or, kappa2):
+def slab_alpha4(omega: FloatOrArray, omega_os: FloatOrArray, omega_or: FloatOrArray, kappa2: FloatOrArray) -> FloatArray:
     r"""Slab frequency parameter :math:`\alpha^4`, eq. 2.5a of [1].
 
     .. math:: \alpha^4 = \left(\frac{\omega_{os}}{\omega_{or}}\right)^2 \kappa_2
@@ -284,10 +285,10 @@ def slab_alpha4(omega, omega_os, omega_or, kappa2):
     0.12
     """
     omega = np.asarray(omega, dtype=float)
-    return (omega_os / omega_or) ** 2 * np.asarray(kappa2, dtype=float) * ((omega / omega_os) ** 2 - 1.0)
+    return cast(FloatArray, (omega_os / omega_or) ** 2 * np.asarray(kappa2, dtype=float) * ((omega / omega_os) ** 2 - 1.0))
 
 
-def coincidence_frequency(rail: RailParameters, slab: SlabParameters, n=1):
+def coincidence_frequency(rail: RailParameters, slab: SlabParameters, n: int = 1) -> float | None:
     r"""Approximate coincidence frequency of the rail with slab mode ``n`` (§2.3, eq. C.16 with :math:`\beta \to 0`, [1]).
 
     The intersection of the uncoupled rail curve :math:`k_x^4 = \kappa_1(\Omega - 1)`

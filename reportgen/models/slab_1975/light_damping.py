@@ -14,9 +14,13 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import cast
+
 import numpy as np
 
 from reportgen.models import rail as rail_model
+from reportgen.models.arrays import FloatArray, FloatOrArray
 from reportgen.models.cross_modes_1975 import cross_wavenumber, cross_wavenumber4_coefficients
 from reportgen.models.parameters import RailParameters, SlabParameters
 from reportgen.models.slab_1975.dispersion import derived_parameters, slab_alpha4
@@ -35,7 +39,7 @@ __all__ = [
 ]
 
 
-def uncoupled_rail_dispersion(kx, kappa1):
+def uncoupled_rail_dispersion(kx: FloatOrArray, kappa1: FloatOrArray) -> FloatArray:
     r"""Uncoupled rail dispersion curve :math:`\Lambda_r = \omega^2/\omega_{or}^2`, eq. 2.30a of [1].
 
     :math:`\Lambda_r = (k_x^4 + \kappa_1)/\kappa_1`.
@@ -60,7 +64,7 @@ def uncoupled_rail_dispersion(kx, kappa1):
     return (np.asarray(kx, dtype=float) ** 4 + kappa1) / kappa1
 
 
-def uncoupled_slab_dispersion(kx, n, width, kappa2, omega_os, omega_or):
+def uncoupled_slab_dispersion(kx: FloatOrArray, n: int, width: float, kappa2: FloatOrArray, omega_os: FloatOrArray, omega_or: FloatOrArray) -> FloatArray:
     r"""Uncoupled slab-mode dispersion curve :math:`\Lambda_s = \omega^2/\omega_{or}^2`, eq. 2.30b of [1].
 
     :math:`\Lambda_s = [k_x^4 + \gamma_n^4 + \kappa_2\,\omega_{os}^2/\omega_{or}^2]/\kappa_2`,
@@ -96,7 +100,7 @@ def uncoupled_slab_dispersion(kx, n, width, kappa2, omega_os, omega_or):
     return (kx**4 + g4 + kappa2 * (omega_os / omega_or) ** 2) / kappa2
 
 
-def coupling_tau(lambda_r, lambda_s, beta, psi=1.0):
+def coupling_tau(lambda_r: FloatOrArray, lambda_s: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray=1.0) -> FloatArray:
     r"""Coupling parameter :math:`\tau`, eq. 2.30e of [1].
 
     :math:`\tau = |\Lambda_r - \Lambda_s|\,[(\Lambda_r - \Lambda_s)^2 + 4\beta\psi_n^2]^{-1/2}`
@@ -123,10 +127,11 @@ def coupling_tau(lambda_r, lambda_s, beta, psi=1.0):
     0.5
     """
     d = np.asarray(lambda_r, dtype=float) - np.asarray(lambda_s, dtype=float)
-    return np.abs(d) / np.sqrt(d**2 + 4.0 * beta * psi**2)
+    return cast(FloatArray, np.abs(d) / np.sqrt(d**2 + 4.0 * beta * psi**2))
 
 
-def damping_bandwidths(tau, loss_rail, loss_slab, omega_os, omega_or, beta, psi=1.0):
+def damping_bandwidths(tau: FloatOrArray, loss_rail: FloatOrArray, loss_slab: FloatOrArray, omega_os: FloatOrArray, omega_or: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray = 1.0,
+) -> tuple[FloatOrArray, FloatOrArray]:
     r"""Damping bandwidths :math:`\Delta_r, \Delta_s` of the coupled modes, eq. 2.30c/d of [1].
 
     .. math::
@@ -174,7 +179,7 @@ def damping_bandwidths(tau, loss_rail, loss_slab, omega_os, omega_or, beta, psi=
     return d_r, d_s
 
 
-def rail_group_slowness(omega, omega_or, kappa1):
+def rail_group_slowness(omega: FloatOrArray, omega_or: FloatOrArray, kappa1: FloatOrArray) -> FloatArray:
     r""":math:`dk_x/d\omega` on the uncoupled rail dispersion curve, eq. 2.31a of [1].
 
     :math:`\frac12\kappa_1^{1/4}\frac{\omega}{\omega_{or}^2}(\omega^2/\omega_{or}^2 - 1)^{-3/4}`
@@ -203,10 +208,12 @@ def rail_group_slowness(omega, omega_or, kappa1):
     x = (omega / omega_or) ** 2 - 1.0
     with np.errstate(divide="ignore", invalid="ignore"):
         out = 0.5 * kappa1**0.25 * omega / omega_or**2 * np.where(x > 0.0, x, np.nan) ** -0.75
-    return out
+    return cast(FloatArray, out)
 
 
-def _slab_branch_kx(omega, n, width, omega_os, omega_or, kappa2):
+def _slab_branch_kx(
+    omega: FloatOrArray, n: int, width: float, omega_os: float, omega_or: float, kappa2: float
+) -> tuple[FloatArray, FloatArray | None]:
     """k_x on the slab-mode dispersion curve (eq. 2.4/2.31c); NaN below cut-on."""
     a4 = slab_alpha4(omega, omega_os, omega_or, kappa2)
     if n == 1:
@@ -218,7 +225,9 @@ def _slab_branch_kx(omega, n, width, omega_os, omega_or, kappa2):
     return np.sqrt(k2), a
 
 
-def slab_group_slowness(omega, n, width, omega_os, omega_or, kappa2):
+def slab_group_slowness(
+    omega: FloatOrArray, n: int, width: float, omega_os: float, omega_or: float, kappa2: float
+) -> FloatArray:
     r""":math:`dk_x/d\omega` on the uncoupled dispersion curve of slab mode ``n``, eq. 2.31b/c of [1].
 
     .. math::
@@ -260,12 +269,13 @@ def slab_group_slowness(omega, n, width, omega_os, omega_or, kappa2):
     with np.errstate(divide="ignore", invalid="ignore"):
         if n == 1:
             x = omega**2 - omega_os**2
-            return 0.5 * kappa2**0.25 * omega_or**-0.5 * np.where(x > 0.0, x, np.nan) ** -0.75 * omega
+            return cast(FloatArray, 0.5 * kappa2**0.25 * omega_or**-0.5 * np.where(x > 0.0, x, np.nan) ** -0.75 * omega)
         k, a = _slab_branch_kx(omega, n, width, omega_os, omega_or, kappa2)
+        assert a is not None  # n > 1
         return omega * kappa2 / (2.0 * omega_or**2) / (a * k)
 
 
-def integrated_spectrum_light_damping(omega, rail: RailParameters, slab: SlabParameters, n=1, psi=1.0):
+def integrated_spectrum_light_damping(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, n: int=1, psi: FloatOrArray=1.0) -> FloatArray:
     r"""Resonant integrated spectrum of mode ``n`` for light damping, eq. 2.29b/c of [1].
 
     .. math::
@@ -338,10 +348,10 @@ def integrated_spectrum_light_damping(omega, rail: RailParameters, slab: SlabPar
                   / (d_s * omega * ((lam_r - big_omega) ** 2 + coupling + (d_r + d_s) ** 2)))
     reduced = np.where(np.isnan(term_r), 0.0, term_r) + np.where(np.isnan(term_s), 0.0, term_s)
     eps = (p.omega_os / p.omega_or) ** 2
-    return 0.5 / width * eps**2 * psi**2 * (1.0 + ds_**2) * reduced
+    return cast(FloatArray, 0.5 / width * eps**2 * psi**2 * (1.0 + ds_**2) * reduced)
 
 
-def integrated_spectrum_light_damping_total(omega, rail: RailParameters, slab: SlabParameters, psi_values=(1.0,)):
+def integrated_spectrum_light_damping_total(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi_values: Sequence[float] = (1.0,)) -> FloatArray:
     r"""Total resonant integrated spectrum :math:`\Pi_F/S_q = \sum_n \Pi_{F_n}/S_q`, eq. 2.29a of [1].
 
     Parameters
@@ -359,13 +369,13 @@ def integrated_spectrum_light_damping_total(omega, rail: RailParameters, slab: S
     numpy.ndarray or float
         :math:`\Pi_F/S_q` [m^-2].
     """
-    total = 0.0
+    total: FloatOrArray = 0.0
     for n, psi in enumerate(psi_values, start=1):
         total = total + integrated_spectrum_light_damping(omega, rail, slab, n=n, psi=psi)
-    return total
+    return cast(FloatArray, total)
 
 
-def damping_to_coupling_ratio(rail: RailParameters, slab: SlabParameters, psi=1.0):
+def damping_to_coupling_ratio(rail: RailParameters, slab: SlabParameters, psi: float = 1.0) -> float:
     r"""Ratio of the largest damping bandwidth to the minimum coupling separation (§2.4, eq. C.17 of [1]).
 
     :math:`\max(\delta_r, \zeta_{sn}\epsilon) / (2\sqrt\beta\,\psi_n)`, in units of
@@ -387,7 +397,7 @@ def damping_to_coupling_ratio(rail: RailParameters, slab: SlabParameters, psi=1.
     return float(max(rail.fastener_loss_factor, slab_part) / (2.0 * np.sqrt(p.beta) * abs(psi)))
 
 
-def light_damping_valid(rail: RailParameters, slab: SlabParameters, psi=1.0, threshold=0.1):
+def light_damping_valid(rail: RailParameters, slab: SlabParameters, psi: float = 1.0, threshold: float = 0.1) -> bool:
     """Validity flag of eq. 2.29: "damping much smaller than coupling" (§2.4, §2.6.1 of [1]).
 
     Parameters

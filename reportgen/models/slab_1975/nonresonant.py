@@ -15,9 +15,14 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from typing import Any, cast
+
 import numpy as np
+from numpy.typing import NDArray
 
 from reportgen.models import rail as rail_model
+from reportgen.models.arrays import ComplexArray, FloatArray, FloatOrArray
 from reportgen.models.parameters import RailParameters, SlabParameters
 from reportgen.models.slab_1975.dispersion import derived_parameters
 from reportgen.models.slab_1975.light_damping import integrated_spectrum_light_damping
@@ -50,29 +55,29 @@ EQ_2_55_LENGTH = 4.5 * FOOT
 # ---------------------------------------------------------------------------
 
 
-def _int_inverse_quartic(p):
+def _int_inverse_quartic(p: NDArray[np.complexfloating[Any, Any]]) -> ComplexArray:
     r"""``int_{-inf}^{inf} dk / (k^4 - p) = pi / (sqrt(2) (-p)^{3/4})`` (principal branch), p not in [0, inf)."""
-    return np.pi / (np.sqrt(2.0) * (-p + 0j) ** 0.75)
+    return cast(ComplexArray, np.pi / (np.sqrt(2.0) * (-p + 0j) ** 0.75))
 
 
-def _int_product_of_poles(poles):
+def _int_product_of_poles(poles: Sequence[NDArray[np.complexfloating[Any, Any]]]) -> ComplexArray:
     r"""``int dk / prod_i (k^4 - p_i)`` for distinct p_i by partial fractions."""
-    total = 0.0
+    total: NDArray[Any] | float = 0.0
     for i, pi in enumerate(poles):
-        c = 1.0
+        c: NDArray[Any] | float = 1.0
         for j, pj in enumerate(poles):
             if j != i:
                 c = c * (pi - pj)
         total = total + _int_inverse_quartic(pi) / c
-    return total
+    return cast(ComplexArray, total)
 
 
-def _published_rail_integral(kappa1):
+def _published_rail_integral(kappa1: FloatOrArray) -> FloatArray:
     # the (kappa1/64)^(1/4) of eq. 2.39/2.54 (the unsquared integral; see rail.rail_wavenumber_integral)
     return rail_model.rail_wavenumber_integral(kappa1, form="published")
 
 
-def nonresonant_integrand(kx, omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrand(kx: FloatOrArray, omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Wavenumber integrand of eq. 2.36 of [1] (first mode), as corrected.
 
     .. math:: \left[\left(1 + \frac{k_x^4}{\kappa_1}\right)^2 + \delta_r^2\right]^{-1}
@@ -104,15 +109,15 @@ def nonresonant_integrand(kx, omega, rail: RailParameters, slab: SlabParameters)
     w2 = np.asarray(omega, dtype=float) ** 2
     rail_f = (1.0 + k4 / p.kappa1) ** 2 + rail.fastener_loss_factor**2
     slab_f = (1.0 - p.omega_or**2 / w2 * k4 / p.kappa2) ** 2 + (p.omega_os**2 / w2 * slab.support_loss_factor) ** 2
-    return 1.0 / (rail_f * slab_f)
+    return cast(FloatArray, 1.0 / (rail_f * slab_f))
 
 
-def _positive_loss(x):
+def _positive_loss(x: float) -> float:
     # the partial-fraction closed forms need distinct poles: floor the loss factor
     return max(float(x), 1e-6)
 
 
-def nonresonant_integrated_spectrum_chained(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_chained(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Nonresonant (chained) first-mode integrated spectrum, eq. 2.34 with eq. 2.35 of [1], exact in :math:`k_x`.
 
     .. math::
@@ -154,7 +159,7 @@ def nonresonant_integrated_spectrum_chained(omega, rail: RailParameters, slab: S
     return pre * integral / (2.0 * np.pi)
 
 
-def nonresonant_integrated_spectrum_eq_2_36(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_eq_2_36(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Nonresonant integrated spectrum, eq. 2.36 of [1] as corrected, exact in :math:`k_x`.
 
     .. math:: \frac{\Pi_F}{S_q} = \left(\frac{\omega_{os}}{\omega}\right)^4(1+\delta_s^2)(1+\delta_r^2)
@@ -192,7 +197,7 @@ def nonresonant_integrated_spectrum_eq_2_36(omega, rail: RailParameters, slab: S
     return pre * integral / (2.0 * np.pi)
 
 
-def nonresonant_integrated_spectrum_eq_2_39(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_eq_2_39(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Nonresonant integrated spectrum, eq. 2.39 of [1] with the minimal repair :math:`L \to 1/L`.
 
     .. math:: \frac{\Pi_F}{S_q} \approx \left(\frac{\omega_{os}}{\omega}\right)^4(1+\delta_s^2)(1+\delta_r^2)
@@ -221,7 +226,7 @@ def nonresonant_integrated_spectrum_eq_2_39(omega, rail: RailParameters, slab: S
     return nonresonant_integrated_spectrum_eq_2_39_as_printed(omega, rail, slab) / slab.width**2
 
 
-def nonresonant_integrated_spectrum_eq_2_39_as_printed(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_eq_2_39_as_printed(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Eq. 2.39 of [1] as printed: :math:`(\omega_{os}/\omega)^4(1+\delta_s^2)(1+\delta_r^2)(\kappa_1/64)^{1/4}L`.
 
     Dimensionless, so it cannot be the :math:`\Pi_F/S_q` [m^-2] of eq. 2.28;
@@ -238,7 +243,7 @@ def nonresonant_integrated_spectrum_eq_2_39_as_printed(omega, rail: RailParamete
             * (1.0 + rail.fastener_loss_factor**2) * _published_rail_integral(p.kappa1) * slab.width)
 
 
-def nonresonant_valid(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_valid(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> NDArray[np.bool_]:
     r"""Validity flag of eq. 2.36-2.39 of [1].
 
     True where :math:`\omega_{os} < \omega < \omega_{or}` (§2.6.2),
@@ -267,7 +272,7 @@ def nonresonant_valid(omega, rail: RailParameters, slab: SlabParameters):
             & (rail.fastener_loss_factor < 1.0))
 
 
-def integrated_spectrum_high_damping(omega, rail: RailParameters, slab: SlabParameters):
+def integrated_spectrum_high_damping(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""First-mode integrated spectrum for high damping, resonant + nonresonant, eq. 2.33 of [1].
 
     :math:`\Pi_F = \Pi_F^{resonant}` (eq. 2.29, n = 1) :math:`+ \Pi_F^{nonresonant}`
@@ -287,12 +292,12 @@ def integrated_spectrum_high_damping(omega, rail: RailParameters, slab: SlabPara
 # ---------------------------------------------------------------------------
 
 
-def _sdof_t2(omega, omega_o, loss):
+def _sdof_t2(omega: FloatOrArray, omega_o: FloatOrArray, loss: FloatOrArray) -> FloatArray:
     w2 = np.asarray(omega, dtype=float) ** 2
-    return omega_o**4 * (1.0 + loss**2) / ((omega_o**2 - w2) ** 2 + loss**2 * omega_o**4)
+    return cast(FloatArray, omega_o**4 * (1.0 + loss**2) / ((omega_o**2 - w2) ** 2 + loss**2 * omega_o**4))
 
 
-def first_mode_zero_wavenumber_transmissibility(omega, rail: RailParameters, slab: SlabParameters):
+def first_mode_zero_wavenumber_transmissibility(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Force transmissibility of the first slab mode at :math:`k_x = 0`, eq. 2.53 of [1].
 
     .. math:: T^2_{n=1,k_x=0} = \frac{\omega_{or}^4(1+\delta_r^2)}{(\omega_{or}^2 - \omega^2)^2 + \delta_r^2\omega_{or}^4}
@@ -316,11 +321,11 @@ def first_mode_zero_wavenumber_transmissibility(omega, rail: RailParameters, sla
         :math:`T_{n=1,k_x=0}` [-] (amplitude, the square root of eq. 2.53).
     """
     p = derived_parameters(rail, slab)
-    return np.sqrt(_sdof_t2(omega, p.omega_or, rail.fastener_loss_factor)
-                   * _sdof_t2(omega, p.omega_os, slab.support_loss_factor))
+    return cast(FloatArray, np.sqrt(_sdof_t2(omega, p.omega_or, rail.fastener_loss_factor)
+                   * _sdof_t2(omega, p.omega_os, slab.support_loss_factor)))
 
 
-def nonresonant_integrated_spectrum_eq_2_54(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_eq_2_54(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Nonresonant integrated spectrum via the SDOF transmissibility, eq. 2.54 of [1] (with :math:`1/L`).
 
     .. math:: \frac{\Pi_F}{S_q} = T_F^2(\omega)(1+\delta_r^2)\left(\frac{\kappa_1}{64}\right)^{1/4}\frac1L,
@@ -338,7 +343,7 @@ def nonresonant_integrated_spectrum_eq_2_54(omega, rail: RailParameters, slab: S
     return nonresonant_integrated_spectrum_eq_2_54_as_printed(omega, rail, slab) / slab.width**2
 
 
-def nonresonant_integrated_spectrum_eq_2_54_as_printed(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_eq_2_54_as_printed(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Eq. 2.54 of [1] as printed (factor :math:`L`, dimensionless); for comparison.
 
     Returns
@@ -352,7 +357,7 @@ def nonresonant_integrated_spectrum_eq_2_54_as_printed(omega, rail: RailParamete
     return tf2 * (1.0 + rail.fastener_loss_factor**2) * _published_rail_integral(p.kappa1) * slab.width
 
 
-def nonresonant_integrated_spectrum_eq_2_55(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_eq_2_55(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Eq. 2.55 of [1] (RE 100 rail, :math:`f_{or}` = 200 Hz) with :math:`1/L`.
 
     :math:`\Pi_F/S_q = T_F^2(1+\delta_r^2)/(4.5\ \mathrm{ft}\cdot L)`, :math:`T_F`
@@ -370,7 +375,7 @@ def nonresonant_integrated_spectrum_eq_2_55(omega, rail: RailParameters, slab: S
     return tf2 * (1.0 + rail.fastener_loss_factor**2) / (EQ_2_55_LENGTH * slab.width)
 
 
-def nonresonant_integrated_spectrum_eq_2_55_as_printed(omega, rail: RailParameters, slab: SlabParameters):
+def nonresonant_integrated_spectrum_eq_2_55_as_printed(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
     r"""Eq. 2.55 of [1] as printed, :math:`T_F^2(1+\delta_r^2)L/4.5` with :math:`L` in feet; for comparison.
 
     Returns

@@ -10,21 +10,24 @@ References
 
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 
 from reportgen.models import rail as rail_model
+from reportgen.models.arrays import ComplexArray, FloatOrArray
 from reportgen.models.parameters import RailParameters, SlabParameters
 from reportgen.models.slab_1975.dispersion import derived_parameters, slab_alpha4
 
 __all__ = ["rail_impedance_first_mode", "rail_impedance_first_mode_as_printed"]
 
 
-def _branch_factor(x4):
+def _branch_factor(x4: FloatOrArray) -> ComplexArray:
     # 4|k|^3 x (1/2pi) int dk / (k^4 - x4): sqrt(2) evanescent, (j - 1) propagating
-    return np.where(np.asarray(x4) < 0.0, np.sqrt(2.0) + 0j, -1.0 + 1j)
+    return cast(ComplexArray, np.where(np.asarray(x4) < 0.0, np.sqrt(2.0) + 0j, -1.0 + 1j))
 
 
-def _impedance_2_18(omega, rail, slab, psi1, small_root):
+def _impedance_2_18(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi1: float, small_root: bool) -> ComplexArray:
     p = derived_parameters(rail, slab)
     omega = np.asarray(omega, dtype=float)
     kr4 = rail_model.free_wavenumber4(rail, omega)
@@ -45,10 +48,12 @@ def _impedance_2_18(omega, rail, slab, psi1, small_root):
     kr3 = np.abs(kr4) ** 0.75
     with np.errstate(divide="ignore", invalid="ignore"):
         z = (1j / omega) * rail.bending_stiffness * (lam_big - 2.0 * lam) * 4.0 * ka3 * kr3 / (a * ka3 + b * kr3)
-    return z
+    return cast(ComplexArray, z)
 
 
-def rail_impedance_first_mode(omega, rail: RailParameters, slab: SlabParameters, psi1=1.0):
+def rail_impedance_first_mode(
+    omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi1: float = 1.0
+) -> ComplexArray:
     r"""Rail driving-point impedance with first-slab-mode interaction, eq. 2.18/2.19 of [1].
 
     .. math::
@@ -92,7 +97,9 @@ def rail_impedance_first_mode(omega, rail: RailParameters, slab: SlabParameters,
     return _impedance_2_18(omega, rail, slab, psi1, small_root=True)
 
 
-def rail_impedance_first_mode_as_printed(omega, rail: RailParameters, slab: SlabParameters, psi1=1.0):
+def rail_impedance_first_mode_as_printed(
+    omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi1: float = 1.0
+) -> ComplexArray:
     r"""Eq. 2.18/2.19 of [1] with the printed root :math:`\lambda = \frac12[\Lambda - \sqrt{\Lambda^2 + 4\kappa_1\kappa_2\beta\psi_1^2}]`.
 
     Only the OCR typo :math:`\beta_2 \to \kappa_2\beta` is repaired. For
