@@ -1,0 +1,210 @@
+r"""Coupled ring-mode solution of a thick-walled lined circular tunnel in an elastic full space ("Pipe-in-Pipe").
+
+Model
+-----
+An infinitely long circular tunnel: lining :math:`a \le r \le b = a + h` (thick-walled elastic cylinder,
+potentials with :math:`I_n` and :math:`K_n`), soil :math:`r \ge b` (homogeneous full space, :math:`K_n` only:
+radiation condition), both from :mod:`reportgen.models.tunnel.potentials`. This is the Forrest & Hunt [1]
+"Pipe-in-Pipe" model with the thin (Flügge) shell of their lining replaced by the exact thick elastic cylinder
+(the continuum form of their outer pipe, applied to both; Hussein & Hunt use the same idea). For each
+:math:`(\xi, \omega, n)` the nine amplitudes (6 lining, 3 soil) follow from nine conditions:
+
+* traction on the inner surface: :math:`(\sigma_{rr}, \sigma_{r\theta}, \sigma_{rx})(a) = -\,t`, where
+  :math:`t = (t_r, t_\theta, t_x)` [N/m^2] is the load applied to the lining (force per unit area acting on the
+  lining, components along :math:`e_r, e_\theta, e_x`; the lining's outward normal at :math:`r=a` is
+  :math:`-e_r`);
+* continuity of displacement and of traction :math:`\sigma_{r\cdot}` at :math:`r = b` (welded interface).
+
+Conventions
+-----------
+* Fields vary as :math:`e^{in\theta} e^{i\xi x} e^{-i\omega t}` (the project's time convention, as
+  :mod:`reportgen.models.slab_exact`; Forrest & Hunt use :math:`e^{i\omega t}`: results are complex
+  conjugates of theirs). Axial transform :math:`\tilde u(\xi) = \int u(x) e^{-i\xi x} dx`,
+  :math:`u(x) = \frac{1}{2\pi}\int \tilde u(\xi) e^{i\xi x} d\xi`.
+* :math:`\theta` is measured from the bottom of the cross-section (the invert, :math:`\theta = 0`), positive
+  towards the horizontal axis :math:`+y`; :math:`(r, \theta, x)` is right-handed. A point at angle
+  :math:`\theta` has :math:`e_r = (\sin\theta, -\cos\theta)`, :math:`e_\theta = (\cos\theta, \sin\theta)` in
+  (horizontal y, vertical z up), so the upward vertical component of a displacement is
+  :math:`u_z = -\cos\theta\, u_r + \sin\theta\, u_\theta` (issue 14, item 2).
+* Ring mode :math:`-n` follows from :math:`n` by reflection :math:`\theta \to -\theta`:
+  :math:`H_{-n} = D H_n D`, :math:`D = \mathrm{diag}(1, -1, 1)` acting on :math:`(r, \theta, x)`.
+
+References
+----------
+.. [1] J.A. Forrest, H.E.M. Hunt, *A three-dimensional tunnel model for calculation of train-induced ground
+   vibration*, J. Sound Vib. 294 (2006) 678-705.
+.. [2] M.F.M. Hussein, H.E.M. Hunt, *A numerical model for calculating vibration from a railway tunnel embedded
+   in a full-space*, J. Sound Vib. 305 (2007) 401-431.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from reportgen.models.tunnel.medium import ElasticMedium
+from reportgen.models.tunnel.potentials import RadialTable, state_matrix
+
+__all__ = ["Tunnel", "RingModeSolution", "solve_ring_modes", "ring_mode_displacement", "REFLECT"]
+
+CArray = npt.NDArray[np.complex128]
+FArray = npt.NDArray[np.float64]
+
+#: D = diag(1, -1, 1) on (r, theta, x): H_{-n} = D H_n D.
+REFLECT: FArray = np.array([1.0, -1.0, 1.0])
+
+@dataclass(frozen=True)
+class Tunnel:
+    """Circular lined tunnel in a full space.
+
+    Parameters
+    ----------
+    inner_radius : float
+        Inner radius a of the lining [m].
+    lining_thickness : float
+        Lining thickness h [m]; outer radius b = a + h.
+    lining, soil : ElasticMedium
+        Materials of the lining and of the surrounding full space.
+    """
+
+    inner_radius: float
+    lining_thickness: float
+    lining: ElasticMedium
+    soil: ElasticMedium
+
+    def __post_init__(self) -> None:
+        if not (self.inner_radius > 0 and self.lining_thickness > 0):
+            raise ValueError("inner_radius and lining_thickness must be positive")
+
+    @property
+    def outer_radius(self) -> float:
+        """Outer radius b = a + h of the lining [m]."""
+        return self.inner_radius + self.lining_thickness
+
+
+@dataclass(frozen=True)
+class RingModeSolution:
+    """Amplitudes of the nine potentials per unit inner-surface traction, on a (xi, n) grid.
+
+    ``coefficients[i, m, :, c]`` are the (scaled) amplitudes (lining I_n: phi, psi, chi; lining K_n: phi, psi,
+    chi; soil K_n: phi, psi, chi) for xi[i], n[m] and a unit traction t = e_c (c = r, theta, x) [N/m^2].
+    """
+
+    tunnel: Tunnel
+    omega: float
+    xi: FArray
+    n: FArray
+    coefficients: CArray
+    tables: tuple[RadialTable, RadialTable]
+
+    def state(self, r: float) -> CArray:
+        """(u_r, u_theta, u_x, sigma_rr, sigma_rtheta, sigma_rx) at radius r per unit traction.
+
+        Parameters
+        ----------
+        r : float
+            Radius [m], a <= r (lining for r < b, soil for r >= b).
+
+        Returns
+        -------
+        ndarray, complex, shape (n_xi, n_modes, 6, 3)
+            Rows [m/(N/m^2)] for displacements and [-] for stresses; columns the traction components.
+        """
+        a, b = self.tunnel.inner_radius, self.tunnel.outer_radius
+        if r < a * (1.0 - 1e-12):
+            raise ValueError("r must be >= the inner radius")
+        lining, soil = self.tables
+        if r < b:
+            s_i = state_matrix(lining, "I", r, b)
+            s_k = state_matrix(lining, "K", r, a)
+            return s_i @ self.coefficients[..., 0:3, :] + s_k @ self.coefficients[..., 3:6, :]
+        return state_matrix(soil, "K", r, b) @ self.coefficients[..., 6:9, :]
+
+    def compliance(self, r: float) -> CArray:
+        """Displacement (u_r, u_theta, u_x) at radius r per unit traction amplitude [m^3/N], shape (X, N, 3, 3)."""
+        return self.state(r)[..., 0:3, :]
+
+
+def _system(tunnel: Tunnel, lining: RadialTable, soil: RadialTable) -> CArray:
+    """The 9x9 boundary/continuity matrix, shape (X, N, 9, 9)."""
+    a, b = tunnel.inner_radius, tunnel.outer_radius
+    li_a = state_matrix(lining, "I", a, b)
+    lk_a = state_matrix(lining, "K", a, a)
+    li_b = state_matrix(lining, "I", b, b)
+    lk_b = state_matrix(lining, "K", b, a)
+    sk_b = state_matrix(soil, "K", b, b)
+    top = np.concatenate([li_a[..., 3:6, :], lk_a[..., 3:6, :], np.zeros_like(sk_b[..., 3:6, :])], axis=-1)
+    rest = np.concatenate([li_b, lk_b, -sk_b], axis=-1)
+    return np.concatenate([top, rest], axis=-2)
+
+
+def solve_ring_modes(tunnel: Tunnel, xi: npt.ArrayLike, omega: float, n: npt.ArrayLike) -> RingModeSolution:
+    """Solve the coupled lining/soil problem for unit inner-surface tractions on a (xi, n) grid.
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials.
+    xi : array_like, shape (X,)
+        Axial wavenumbers [rad/m]. Any sign; xi = 0 exactly is allowed for omega > 0.
+    omega : float
+        Angular frequency [rad/s], > 0 (the static limit is approached with small omega).
+    n : array_like of int, shape (N,)
+        Ring-mode orders (any integers).
+
+    Returns
+    -------
+    RingModeSolution
+        Amplitudes for the three unit tractions e_r, e_theta, e_x [N/m^2] on the inner surface.
+    """
+    if not omega > 0:
+        raise ValueError("omega must be positive")
+    xi_a = np.atleast_1d(np.asarray(xi, dtype=float))
+    n_a = np.atleast_1d(np.asarray(n, dtype=float))
+    rhs = np.zeros((9, 3), dtype=np.complex128)
+    rhs[0:3, 0:3] = -np.eye(3)
+    lining = RadialTable(tunnel.lining, xi_a, n_a, omega)
+    soil = RadialTable(tunnel.soil, xi_a, n_a, omega)
+    mat = _system(tunnel, lining, soil)
+    row = np.max(np.abs(mat), axis=-1, keepdims=True)
+    mat = mat / row
+    col = np.max(np.abs(mat), axis=-2, keepdims=True)
+    sol = np.linalg.solve(mat / col, np.broadcast_to(rhs, mat.shape[:-2] + (9, 3)) / row)
+    coef = sol / np.swapaxes(col, -1, -2)
+    return RingModeSolution(
+        tunnel=tunnel, omega=float(omega), xi=xi_a, n=n_a, coefficients=coef, tables=(lining, soil)
+    )
+
+
+def ring_mode_displacement(
+    tunnel: Tunnel, xi: npt.ArrayLike, omega: float, n: npt.ArrayLike, traction: npt.ArrayLike, r: float
+) -> CArray:
+    """Displacement (u_r, u_theta, u_x) at radius r for a ring-mode traction on the inner surface.
+
+    The load on the lining at r = a is t e^{i n theta} e^{i xi x} e^{-i omega t} with amplitude vector
+    ``traction`` = (t_r, t_theta, t_x) [N/m^2]; the response is u(r) e^{i n theta} e^{i xi x} e^{-i omega t}.
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials.
+    xi : array_like, shape (X,)
+        Axial wavenumbers [rad/m].
+    omega : float
+        Angular frequency [rad/s].
+    n : array_like of int, shape (N,)
+        Ring modes.
+    traction : array_like, shape (3,)
+        Traction amplitudes (t_r, t_theta, t_x) [N/m^2].
+    r : float
+        Radius of evaluation [m], r >= a (lining or soil).
+
+    Returns
+    -------
+    ndarray, complex, shape (X, N, 3)
+        Displacement amplitudes (u_r, u_theta, u_x) [m].
+    """
+    sol = solve_ring_modes(tunnel, xi, omega, n)
+    return sol.compliance(r) @ np.asarray(traction, dtype=np.complex128)

@@ -1,0 +1,210 @@
+r"""Displacement-traction state of the elastodynamic potential solutions in a cylindrical layer.
+
+Formulation
+-----------
+Cylindrical coordinates :math:`(r, \theta, x)` (right-handed, :math:`x` along the tunnel axis, :math:`\theta`
+measured from the bottom of the cross-section, see :mod:`reportgen.models.tunnel.pip`). Every field varies as
+
+.. math:: (\cdot)(r)\, e^{i n\theta}\, e^{i\xi x}\, e^{-i\omega t},
+
+with ring mode :math:`n` (any integer), axial wavenumber :math:`\xi` [rad/m] and angular frequency :math:`\omega`
+[rad/s]. The Navier equation :math:`(\lambda+2\mu)\nabla\nabla\cdot u - \mu\nabla\times\nabla\times u
++ \rho\omega^2 u = 0` is solved by the Helmholtz decomposition
+
+.. math:: u = \nabla\phi + \nabla\times(\psi\, e_x) + \nabla\times\nabla\times(\chi\, e_x),
+
+where :math:`\phi` satisfies :math:`(\nabla^2 + k_p^2)\phi = 0` and :math:`\psi, \chi` satisfy
+:math:`(\nabla^2 + k_s^2)(\cdot) = 0`. (Forrest & Hunt [1] use the equivalent vector-potential form
+:math:`u = \nabla\phi + \nabla\times H` with a gauge condition, after Gazis; the two scalar potentials
+:math:`\psi, \chi` span the same shear solutions.) The radial functions are modified Bessel functions,
+
+.. math:: \phi = A\,Z_n(\alpha r),\quad \psi = B\,Z_n(\beta r),\quad \chi = C\,Z_n(\beta r),
+   \qquad \alpha^2 = \xi^2 - k_p^2,\ \beta^2 = \xi^2 - k_s^2,
+
+with :math:`Z_n = I_n` or :math:`K_n` (complex argument, principal square roots, :math:`\mathrm{Re}\,\alpha,
+\mathrm{Re}\,\beta > 0`). :math:`K_n` alone satisfies the radiation condition outside a cylinder (outgoing and
+decaying for :math:`\eta > 0`); a layer :math:`a \le r \le b` needs both.
+
+Components (derived here; :math:`' = d/dr`):
+
+.. math::
+   u_r &= \phi' + \tfrac{in}{r}\psi + i\xi\chi', \qquad
+   u_\theta = \tfrac{in}{r}\phi - \psi' - \tfrac{n\xi}{r}\chi, \qquad
+   u_x = i\xi\phi - \beta^2\chi, \\
+   \sigma_{rr} &= -\lambda k_p^2\phi + 2\mu\,\partial_r u_r, \quad
+   \sigma_{r\theta} = \mu\,(\partial_r u_\theta - u_\theta/r + \tfrac{in}{r}u_r), \quad
+   \sigma_{rx} = \mu\,(\partial_r u_x + i\xi u_r),
+
+with second derivatives eliminated by the Bessel equation :math:`Z'' = -Z'/r + (n^2/r^2 + \gamma^2)Z`.
+
+Scaling: each radial function is normalised by its value at a reference radius :math:`r_0`,
+:math:`Z_n(\gamma r)/Z_n(\gamma r_0)` (computed from logarithms: scipy's exponentially scaled ``ive``/``kve``,
+and Debye's uniform asymptotic expansion where those under- or overflow), so that no overflow occurs for large
+:math:`\xi r` or :math:`n`. The constants are absorbed in the unknown amplitudes.
+
+References
+----------
+.. [1] J.A. Forrest, H.E.M. Hunt, J. Sound Vib. 294 (2006) 678-705.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+import numpy.typing as npt
+from scipy import special
+
+from reportgen.models.tunnel.medium import ElasticMedium
+
+__all__ = ["RadialTable", "radial_wavenumbers", "state_matrix"]
+
+CArray = npt.NDArray[np.complex128]
+FArray = npt.NDArray[np.float64]
+
+
+def radial_wavenumbers(medium: ElasticMedium, xi: npt.ArrayLike, omega: float) -> tuple[CArray, CArray]:
+    """Radial decay constants alpha = sqrt(xi^2 - k_p^2), beta = sqrt(xi^2 - k_s^2) [rad/m].
+
+    Principal roots (Re >= 0): with eta > 0 the K_n solutions decay and are outgoing.
+    """
+    kp, ks = medium.wavenumbers(omega)
+    xi2 = np.asarray(xi, dtype=float) ** 2
+    alpha = np.sqrt(xi2 - kp**2 + 0j)
+    beta = np.sqrt(xi2 - ks**2 + 0j)
+    return np.asarray(alpha, dtype=np.complex128), np.asarray(beta, dtype=np.complex128)
+
+
+def _debye(kind: Literal["I", "K"], n: FArray, z: CArray) -> tuple[CArray, CArray]:
+    """log Z_n(z) and z Z_n'(z)/Z_n(z) from Debye's uniform expansion (A&S 9.7.7-9.7.10, two terms), n >= 1."""
+    zt = z / n
+    w = np.sqrt(1.0 + zt**2)
+    t = 1.0 / w
+    eta = w + np.log(zt / (1.0 + w))
+    u1, u2 = (3 * t - 5 * t**3) / 24, (81 * t**2 - 462 * t**4 + 385 * t**6) / 1152
+    v1, v2 = (-9 * t + 7 * t**3) / 24, (-135 * t**2 + 594 * t**4 - 455 * t**6) / 1152
+    sgn = 1.0 if kind == "I" else -1.0
+    su = 1.0 + sgn * u1 / n + u2 / n**2
+    sv = 1.0 + sgn * v1 / n + v2 / n**2
+    if kind == "I":
+        log_z = n * eta - 0.5 * np.log(2 * np.pi * n) - 0.25 * np.log(w**2) + np.log(su)
+    else:
+        log_z = 0.5 * np.log(np.pi / (2 * n)) - n * eta - 0.25 * np.log(w**2) + np.log(su)
+    return np.asarray(log_z, dtype=np.complex128), np.asarray(sgn * n * w * sv / su, dtype=np.complex128)
+
+
+def _log_bessel(kind: Literal["I", "K"], orders: FArray, z: CArray) -> tuple[CArray, CArray]:
+    """log Z_n(z) and the logarithmic derivative z Z_n'(z)/Z_n(z), Z = I or K, Re z > 0.
+
+    ``orders`` (N,) are the ring modes, ``z`` (X, 1) the arguments; result shape (X, N). scipy's exponentially
+    scaled ``ive``/``kve`` (evaluated once on the orders n and n + 1 together) where they are representable;
+    Debye's uniform expansion where they under- or overflow (high order n at small |z|, where it is accurate).
+    """
+    ext = np.union1d(orders, orders + 1.0)
+    idx = np.searchsorted(ext, orders)
+    n = orders[None, :] + np.zeros(z.shape)
+    with np.errstate(all="ignore"):
+        if kind == "I":
+            table = special.ive(ext[None, :], z)
+            zn, zn1 = table[:, idx], table[:, idx + 1]
+            log_z = np.log(zn) + z.real
+            dlog = n + z * zn1 / zn
+        else:
+            table = special.kve(ext[None, :], z)
+            zn, zn1 = table[:, idx], table[:, idx + 1]
+            log_z = np.log(zn) - z
+            dlog = n - z * zn1 / zn
+        bad = ~(np.isfinite(log_z) & np.isfinite(dlog) & (np.abs(zn1) > 1e-290) & (np.abs(zn1) < 1e290))
+        if np.any(bad):
+            zb = np.broadcast_to(z, bad.shape)[bad]
+            lz, dl = _debye(kind, np.maximum(np.abs(n[bad]), 1.0), zb)
+            log_z[bad], dlog[bad] = lz, dl
+    return np.asarray(log_z, dtype=np.complex128), np.asarray(dlog, dtype=np.complex128)
+
+
+class RadialTable:
+    """Logarithms of I_n, K_n of one medium on a (xi, n) grid at one frequency, computed once per radius.
+
+    Parameters
+    ----------
+    medium : ElasticMedium
+        The layer's material.
+    xi : array_like, shape (X,)
+        Axial wavenumbers [rad/m].
+    n : array_like of int, shape (N,)
+        Ring-mode orders.
+    omega : float
+        Angular frequency [rad/s].
+    """
+
+    def __init__(self, medium: ElasticMedium, xi: npt.ArrayLike, n: npt.ArrayLike, omega: float) -> None:
+        self.medium = medium
+        self.omega = float(omega)
+        self.xi = np.atleast_1d(np.asarray(xi, dtype=float))
+        self.n = np.atleast_1d(np.asarray(n, dtype=float))
+        alpha, beta = radial_wavenumbers(medium, self.xi, omega)
+        self.gamma = {"p": alpha[:, None], "s": beta[:, None]}
+        self._cache: dict[tuple[str, str, float], tuple[CArray, CArray]] = {}
+
+    def log_bessel(self, kind: Literal["I", "K"], wave: Literal["p", "s"], r: float) -> tuple[CArray, CArray]:
+        """(log Z_n(gamma r), z Z_n'/Z_n) for gamma = alpha ("p") or beta ("s"), shape (X, N)."""
+        key = (kind, wave, float(r))
+        if key not in self._cache:
+            self._cache[key] = _log_bessel(kind, self.n, self.gamma[wave] * r)
+        return self._cache[key]
+
+    def radial(self, kind: Literal["I", "K"], wave: Literal["p", "s"], r: float, r0: float) -> tuple[CArray, CArray]:
+        """Normalised radial function Z_n(gamma r)/Z_n(gamma r0) and its r-derivative [1/m], shape (X, N)."""
+        log_r, dlog_r = self.log_bessel(kind, wave, r)
+        log_0, _ = self.log_bessel(kind, wave, r0)
+        d = log_r - log_0
+        with np.errstate(under="ignore"):
+            zn = np.exp(np.clip(d.real, -700.0, 700.0) + 1j * d.imag)
+        return zn, zn * dlog_r / r
+
+
+def state_matrix(table: RadialTable, kind: Literal["I", "K"], r: float, r0: float) -> CArray:
+    """Displacement and traction of the three potential solutions at radius r, per unit (normalised) amplitude.
+
+    Parameters
+    ----------
+    table : RadialTable
+        Medium, wavenumbers xi (X,) [rad/m], ring modes n (N,) and angular frequency omega [rad/s] (> 0), with its
+        cache of Bessel functions.
+    kind : {"I", "K"}
+        Modified Bessel function of the first (I_n) or second (K_n) kind.
+    r : float
+        Radius of evaluation [m].
+    r0 : float
+        Reference radius of the normalisation Z_n(gamma r)/Z_n(gamma r0) [m] (see the module docstring).
+
+    Returns
+    -------
+    ndarray, complex, shape (X, N, 6, 3)
+        Rows (u_r, u_theta, u_x) [m per unit amplitude] and (sigma_rr, sigma_rtheta, sigma_rx) [N/m^2 per unit
+        amplitude]; columns the potentials (phi, psi, chi).
+    """
+    medium, omega = table.medium, table.omega
+    xx = table.xi[:, None] + np.zeros((1, table.n.size))
+    nn = table.n[None, :] + np.zeros((table.xi.size, 1))
+    alpha, beta = table.gamma["p"], table.gamma["s"]
+    kp, _ = medium.wavenumbers(omega)
+    lam, mu = medium.complex_lambda, medium.complex_mu
+    f, df = table.radial(kind, "p", r, r0)
+    p, dp = table.radial(kind, "s", r, r0)
+    in_r = 1j * nn / r
+    ixi = 1j * xx
+    d2f = -df / r + (nn**2 / r**2 + alpha**2) * f
+    d2p = -dp / r + (nn**2 / r**2 + beta**2) * p
+    zero = np.zeros_like(f)
+    ur = np.stack([df, in_r * p, ixi * dp], axis=-1)
+    ut = np.stack([in_r * f, -dp, -nn * xx / r * p], axis=-1)
+    ux = np.stack([ixi * f, zero, -(beta**2) * p], axis=-1)
+    dur = np.stack([d2f, in_r * (dp - p / r), ixi * d2p], axis=-1)
+    dut = np.stack([in_r * (df - f / r), -d2p, -nn * xx / r * (dp - p / r)], axis=-1)
+    dux = np.stack([ixi * df, zero, -(beta**2) * dp], axis=-1)
+    div = np.stack([-(kp**2) * f, zero, zero], axis=-1)
+    srr = lam * div + 2.0 * mu * dur
+    srt = mu * (dut - ut / r + in_r[..., None] * ur)
+    srx = mu * (dux + ixi[..., None] * ur)
+    return np.stack([ur, ut, ux, srr, srt, srx], axis=-2)

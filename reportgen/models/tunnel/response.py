@@ -1,0 +1,421 @@
+r"""Invert receptance matrix, soil response at receivers, line-source transfer mobility and power into the soil.
+
+Built on :func:`reportgen.models.tunnel.pip.solve_ring_modes` (conventions there: :math:`e^{-i\omega t}`,
+:math:`e^{i\xi x}`, :math:`\theta` from the invert, upward vertical :math:`u_z = -\cos\theta u_r + \sin\theta
+u_\theta`).
+
+Loads
+-----
+A vertical (upward, unit) force per unit length :math:`\tilde F(\xi)` acting on the inner surface at
+:math:`\theta_k` is spread uniformly over an arc of width :math:`w` (the support's footprint, arc angle
+:math:`\Delta = w/a`) with its direction fixed at the arc's centre. Its ring-mode traction amplitudes are
+
+.. math:: \tilde t_n = \frac{\tilde F}{2\pi a}\, s_n\, e^{-in\theta_k}\, g_k, \qquad
+   s_n = \frac{\sin(n\Delta/2)}{n\Delta/2}, \qquad g_k = (-\cos\theta_k, \sin\theta_k, 0),
+
+and the displacement seen at :math:`\theta_j` is averaged over the same arc (factor :math:`s_n` again), so the
+receptance matrix is symmetric. With :math:`w = 0` (a line force) the driving-point sum diverges
+logarithmically in :math:`n` (a line load on an elastic surface has a logarithmic displacement singularity),
+so the invert receptance needs :math:`w > 0`; receivers in the soil converge for :math:`w = 0`.
+
+Ring-mode sums run over :math:`n = -N..N` with :math:`H_{-n} = D H_n D`; :math:`N` is doubled until the sum
+changes by less than the relative tolerance (``ring_modes`` in the results is the :math:`N` used).
+
+Wavenumber integrals (even integrands in :math:`\xi` for vertical loads and vertical responses) use
+Gauss-Legendre panels between the break points :math:`0, \mathrm{Re}\,k_p, \mathrm{Re}\,k_s, 2\mathrm{Re}\,k_s,
+\xi_{max}` of the soil, mapped by :math:`\xi = A + (B-A)(1-\cos\pi s)/2` so that the inverse square-root
+behaviour at the body-wave wavenumbers is integrated smoothly; the number of points per panel is doubled until
+the result changes by less than the tolerance.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from reportgen.models.tunnel.pip import REFLECT, RingModeSolution, Tunnel, solve_ring_modes
+
+__all__ = [
+    "InvertReceptance",
+    "ReceiverResponse",
+    "invert_receptance",
+    "receiver_response_xi",
+    "receiver_response",
+    "power_into_soil",
+    "xi_quadrature",
+    "vertical_direction",
+]
+
+CArray = npt.NDArray[np.complex128]
+FArray = npt.NDArray[np.float64]
+
+
+def vertical_direction(theta: npt.ArrayLike) -> FArray:
+    """Upward unit vector in the local (r, theta, x) basis at angle theta [rad] from the invert, shape (..., 3)."""
+    th = np.asarray(theta, dtype=float)
+    return np.stack([-np.cos(th), np.sin(th), np.zeros_like(th)], axis=-1)
+
+
+def _arc_factor(n: FArray, width: float, radius: float) -> FArray:
+    """s_n = sinc(n w / (2 a)) of a uniform load over an arc of width w [m] on radius a [m]."""
+    return np.asarray(np.sinc(n * width / (2.0 * np.pi * radius)), dtype=float)
+
+
+def _sum_ring_modes(
+    terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int
+) -> tuple[CArray, int]:
+    """Sum terms(n) (n on axis 0) over n = 0..N, doubling N until the last half changes the sum < rtol."""
+    n_hi = n_start
+    parts = [terms(np.arange(0, n_hi + 1, dtype=float))]
+    while True:
+        total = np.sum(np.concatenate(parts, axis=0), axis=0)
+        half = np.sum(np.concatenate(parts, axis=0)[: n_hi // 2 + 1], axis=0)
+        if np.max(np.abs(total - half)) <= rtol * np.max(np.abs(total)) or n_hi >= n_max:
+            return total, n_hi
+        parts.append(terms(np.arange(n_hi + 1, 2 * n_hi + 1, dtype=float)))
+        n_hi *= 2
+
+
+@dataclass(frozen=True)
+class InvertReceptance:
+    """Vertical receptance matrix of the invert in the (xi, omega) domain.
+
+    Attributes
+    ----------
+    xi : ndarray, shape (X,)
+        Wavenumbers [rad/m].
+    matrix : ndarray, complex, shape (X, J, J)
+        u_z(theta_j) / F(theta_k) [m^2/N]: vertical displacement (transform in x, [m^2]) at theta_j per unit
+        vertical force (transform of a force per unit length, [N]) at theta_k; symmetric (reciprocity).
+    ring_modes : int
+        Highest ring mode N used.
+    """
+
+    xi: FArray
+    matrix: CArray
+    ring_modes: int
+
+
+def invert_receptance(
+    tunnel: Tunnel,
+    xi: npt.ArrayLike,
+    omega: float,
+    theta: npt.ArrayLike,
+    support_width: float,
+    *,
+    rtol: float = 1e-3,
+    n_start: int = 16,
+    n_max: int = 1024,
+) -> InvertReceptance:
+    """Invert receptance matrix between support points on the inner surface (issue 14, item 2).
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials.
+    xi : array_like, shape (X,)
+        Axial wavenumbers [rad/m].
+    omega : float
+        Angular frequency [rad/s].
+    theta : array_like, shape (J,)
+        Angles of the support points from the invert [rad] (theta = arcsin(y/a) for a support at horizontal
+        distance y from the vertical centre line).
+    support_width : float
+        Width w of each support's footprint along the circumference [m], > 0 (see the module docstring).
+    rtol : float
+        Relative tolerance of the ring-mode sum (doubling criterion) [-].
+    n_start, n_max : int
+        First and largest N tried.
+
+    Returns
+    -------
+    InvertReceptance
+        ``matrix[i, j, k]`` [m^2/N] and the N used.
+    """
+    if not support_width > 0:
+        raise ValueError("support_width must be > 0 (a line force has an infinite driving-point receptance)")
+    th = np.atleast_1d(np.asarray(theta, dtype=float))
+    g = vertical_direction(th)
+    gd = g * REFLECT
+    a = tunnel.inner_radius
+    phase = th[:, None] - th[None, :]
+
+    def terms(n: FArray) -> CArray:
+        h = solve_ring_modes(tunnel, xi, omega, n).compliance(a)  # (X, N, 3, 3)
+        pos = np.einsum("ja,xnab,kb->nxjk", g, h, g)
+        neg = np.einsum("ja,xnab,kb->nxjk", gd, h, gd)
+        ph = np.exp(1j * n[:, None, None, None] * phase[None, None])
+        w = (np.where(n == 0, 0.5, 1.0) * _arc_factor(n, support_width, a) ** 2)[:, None, None, None]
+        return np.asarray(w * (pos * ph + neg / ph) / (2.0 * np.pi * a), dtype=np.complex128)
+
+    total, n_used = _sum_ring_modes(terms, rtol, n_start, n_max)
+    return InvertReceptance(xi=np.atleast_1d(np.asarray(xi, dtype=float)), matrix=total, ring_modes=n_used)
+
+
+def _soil_terms(
+    sol: RingModeSolution, r: float, theta: float, support_width: float, field: str
+) -> CArray:
+    """Ring-mode terms (n, X, 3) of the soil field at (r, theta) for a unit upward force at the invert.
+
+    field "u": displacement (u_r, u_theta, u_x) [m^2/N]; "flux": Re(-sigma_r . v*) density pieces are built by
+    the caller from "sigma" ((sigma_rr, sigma_rtheta, sigma_rx) [1/m]).
+    """
+    a = sol.tunnel.inner_radius
+    n = sol.n
+    state = sol.state(r)  # (X, N, 6, 3)
+    rows = slice(0, 3) if field == "u" else slice(3, 6)
+    g0 = vertical_direction(0.0)  # (-1, 0, 0): D g0 = g0
+    resp = state[..., rows, :] @ g0  # (X, N, 3)
+    s_n = _arc_factor(n, support_width, a) if support_width > 0 else np.ones_like(n)
+    fac = (s_n / (2.0 * np.pi * a))[None, :, None]
+    ph = np.exp(1j * n * theta)[None, :, None]
+    pos = resp * ph
+    neg = resp * REFLECT / ph
+    both = np.where((n == 0)[None, :, None], pos, pos + neg)
+    return np.asarray(np.moveaxis(fac * both, 1, 0), dtype=np.complex128)
+
+
+def receiver_response_xi(
+    tunnel: Tunnel,
+    xi: npt.ArrayLike,
+    omega: float,
+    r: npt.ArrayLike,
+    theta: npt.ArrayLike,
+    *,
+    support_width: float = 0.0,
+    rtol: float = 1e-4,
+    n_start: int = 8,
+    n_max: int = 512,
+) -> tuple[CArray, int]:
+    """Soil displacement at receivers (r, theta) for a unit upward vertical force on the invert, per xi.
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials.
+    xi : array_like, shape (X,)
+        Axial wavenumbers [rad/m].
+    omega : float
+        Angular frequency [rad/s].
+    r, theta : array_like, shape (R,)
+        Receivers in cylindrical coordinates about the tunnel axis: radius r >= b [m], angle from the downward
+        vertical [rad] (a receiver at horizontal offset y and height z above the axis has r = hypot(y, z),
+        theta = arctan2(y, -z)).
+    support_width : float
+        Width of the loaded arc on the invert [m]; 0 for a line force (the default).
+    rtol : float
+        Relative tolerance of the ring-mode sum [-].
+    n_start, n_max : int
+        First and largest N tried.
+
+    Returns
+    -------
+    (ndarray, int)
+        Displacement (u_r, u_theta, u_x) in the local basis at each receiver, shape (X, R, 3) [m^2/N]
+        (transform in x per unit force F(x) = delta(x) N), and the highest ring mode N used.
+    """
+    rr = np.atleast_1d(np.asarray(r, dtype=float))
+    tt = np.atleast_1d(np.asarray(theta, dtype=float))
+    if np.any(rr < tunnel.outer_radius * (1 - 1e-12)):
+        raise ValueError("receivers must be in the soil, r >= outer radius")
+
+    def terms(n: FArray) -> CArray:
+        sol = solve_ring_modes(tunnel, xi, omega, n)
+        per = [_soil_terms(sol, float(ri), float(ti), support_width, "u") for ri, ti in zip(rr, tt, strict=True)]
+        return np.stack(per, axis=2)  # (n, X, R, 3)
+
+    return _sum_ring_modes(terms, rtol, n_start, n_max)
+
+
+def xi_quadrature(tunnel: Tunnel, omega: float, distance: float, points_per_panel: int) -> tuple[FArray, FArray]:
+    """Nodes [rad/m] and weights [rad/m] for integrals over 0 <= xi < infinity (see the module docstring).
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials (soil wavenumbers set the break points).
+    omega : float
+        Angular frequency [rad/s].
+    distance : float
+        Shortest distance from the loaded surface to the evaluation radius [m]; the integrand decays like
+        exp(-xi distance) beyond the S-wavenumber, so xi_max = 2 Re k_s + 40 / distance.
+    points_per_panel : int
+        Gauss-Legendre points per panel.
+    """
+    kp, ks = tunnel.soil.wavenumbers(omega)
+    xi_max = 2.0 * ks.real + 40.0 / max(distance, 1e-6)
+    edges = np.array([0.0, kp.real, ks.real, 2.0 * ks.real, xi_max])
+    s, w = np.polynomial.legendre.leggauss(points_per_panel)
+    s, w = (s + 1.0) / 2.0, w / 2.0
+    lo, hi = edges[:-1, None], edges[1:, None]
+    nodes = lo + (hi - lo) * (1.0 - np.cos(np.pi * s)) / 2.0
+    weights = (hi - lo) * np.pi * np.sin(np.pi * s) / 2.0 * w
+    return nodes.ravel(), weights.ravel()
+
+
+def _integrate_xi(
+    fn: Callable[[FArray], tuple[CArray, int]],
+    tunnel: Tunnel,
+    omega: float,
+    distance: float,
+    rtol: float,
+    m_start: int,
+    m_max: int,
+) -> tuple[CArray, int, int]:
+    """Integral over xi >= 0 of fn(xi) (xi on axis 0), doubling the panel points until converged (< rtol)."""
+    m = m_start
+    nodes, weights = xi_quadrature(tunnel, omega, distance, m)
+    vals, n_used = fn(nodes)
+    prev = np.tensordot(weights, vals, axes=(0, 0))
+    while True:
+        m *= 2
+        nodes, weights = xi_quadrature(tunnel, omega, distance, m)
+        vals, n_new = fn(nodes)
+        n_used = max(n_used, n_new)
+        cur = np.tensordot(weights, vals, axes=(0, 0))
+        if np.all(np.abs(cur - prev) <= rtol * np.abs(cur)) or m >= m_max:
+            return np.asarray(cur, dtype=np.complex128), 4 * m, n_used
+        prev = cur
+
+
+@dataclass(frozen=True)
+class ReceiverResponse:
+    """Vertical soil response at receivers to a unit vertical point force on the invert (no track).
+
+    Attributes
+    ----------
+    displacement : ndarray, complex, shape (R,)
+        Vertical displacement at x = 0 (the force's cross-section) per unit force [m/N].
+    velocity : ndarray, complex, shape (R,)
+        Vertical velocity -i omega u_z at x = 0 per unit force [(m/s)/N].
+    line_velocity_squared : ndarray, shape (R,)
+        Integral over x of |v_z(x)/F|^2 [(m/s)^2 m / N^2] (Parseval: (1/pi) int_0^inf |v_z(xi)|^2 dxi).
+    lstm : ndarray, shape (R,)
+        Line-source transfer mobility sqrt(line_velocity_squared) [(m/s)/(N/m^0.5)] (issue 14, item 4).
+    ring_modes : int
+        Highest ring mode N used.
+    xi_points : int
+        Number of xi points of the converged quadrature.
+    """
+
+    displacement: CArray
+    velocity: CArray
+    line_velocity_squared: FArray
+    lstm: FArray
+    ring_modes: int
+    xi_points: int
+
+
+def receiver_response(
+    tunnel: Tunnel,
+    omega: float,
+    r: npt.ArrayLike,
+    theta: npt.ArrayLike,
+    *,
+    support_width: float = 0.0,
+    rtol: float = 1e-3,
+    m_start: int = 16,
+    m_max: int = 1024,
+) -> ReceiverResponse:
+    """Point response at x = 0 and line-source transfer mobility at receivers (issue 14, item 4).
+
+    u_z(x=0) = (1/2 pi) int u_z(xi) dxi = (1/pi) int_0^inf u_z(xi) dxi (u_z even in xi for a vertical force);
+    int |v_z(x)|^2 dx = (1/2 pi) int |v_z(xi)|^2 dxi (Parseval). Parameters as :func:`receiver_response_xi`;
+    ``rtol`` is the relative tolerance of both the xi quadrature (doubling) and the ring-mode sum.
+
+    Returns
+    -------
+    ReceiverResponse
+        Per receiver, for a unit upward force [N] at the invert (x = 0, theta = 0).
+    """
+    rr = np.atleast_1d(np.asarray(r, dtype=float))
+    tt = np.atleast_1d(np.asarray(theta, dtype=float))
+    g = vertical_direction(tt)  # (R, 3)
+
+    def fn(xi: FArray) -> tuple[CArray, int]:
+        u, n_used = receiver_response_xi(
+            tunnel, xi, omega, rr, tt, support_width=support_width, rtol=rtol * 0.1
+        )
+        uz = np.einsum("xra,ra->xr", u, g)
+        return np.concatenate([uz, np.abs(omega * uz) ** 2], axis=1).astype(np.complex128), n_used
+
+    dist = float(np.min(rr)) - tunnel.inner_radius
+    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, m_start, m_max)
+    nr = rr.size
+    disp = val[:nr] / np.pi
+    line = val[nr:].real / np.pi
+    return ReceiverResponse(
+        displacement=disp,
+        velocity=-1j * omega * disp,
+        line_velocity_squared=line,
+        lstm=np.sqrt(line),
+        ring_modes=n_used,
+        xi_points=xi_points,
+    )
+
+
+def _flux_terms(sol: RingModeSolution, r: float, support_width: float) -> CArray:
+    """Ring-mode terms (n, X) of Re(-sigma_r . v*) r at radius r for a unit upward force at the invert."""
+    a, n = sol.tunnel.inner_radius, sol.n
+    state = sol.state(r) @ vertical_direction(0.0)  # (X, N, 6)
+    s_n = _arc_factor(n, support_width, a) if support_width > 0 else np.ones_like(n)
+    t_n = (s_n / (2.0 * np.pi * a))[None, :]
+    u = state[..., 0:3] * t_n[..., None]
+    sig = state[..., 3:6] * t_n[..., None]
+    v = -1j * sol.omega * u
+    dens = -np.sum(sig * np.conj(v), axis=-1).real * r  # (X, N)
+    weight = np.where(n == 0, 1.0, 2.0)[None, :]  # modes -n and n carry equal power
+    return np.asarray(np.moveaxis(weight * dens, 1, 0), dtype=np.complex128)
+
+
+def power_into_soil(
+    tunnel: Tunnel,
+    omega: float,
+    *,
+    radius: float | None = None,
+    support_width: float = 0.0,
+    rtol: float = 1e-3,
+    m_start: int = 16,
+    m_max: int = 1024,
+) -> tuple[float, int, int]:
+    """Mean power flowing into the soil per unit squared force amplitude [W/N^2] (Hussein & Hunt [2]).
+
+    P = (1/2) Re int int (-sigma_r . v*) r dtheta dx over the cylinder at ``radius`` (default: the lining/soil
+    interface r = b), for a unit upward vertical point force (amplitude 1 N, time e^{-i omega t}) at the invert
+    (x = 0, theta = 0). By Parseval in x and orthogonality in theta,
+    P = r int_0^inf sum_{n=-N}^{N} Re(-sigma_n . v_n*) dxi.
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials.
+    omega : float
+        Angular frequency [rad/s].
+    radius : float, optional
+        Radius of the control cylinder [m], >= a (default b).
+    support_width : float
+        Width of the loaded arc [m] (0: line force; the flux through r > a is finite).
+    rtol : float
+        Relative tolerance of the xi quadrature and of the ring-mode sum [-].
+    m_start, m_max : int
+        Gauss points per panel: first and largest.
+
+    Returns
+    -------
+    (float, int, int)
+        Power per unit squared force [W/N^2], xi points used, highest ring mode N used.
+    """
+    rad = tunnel.outer_radius if radius is None else float(radius)
+
+    def fn(xi: FArray) -> tuple[CArray, int]:
+        def terms(n: FArray) -> CArray:
+            return _flux_terms(solve_ring_modes(tunnel, xi, omega, n), rad, support_width)
+
+        return _sum_ring_modes(terms, rtol * 0.1, 8, 512)
+
+    dist = max(rad - tunnel.inner_radius, 1e-3 * tunnel.inner_radius)
+    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, m_start, m_max)
+    return float(val.real), xi_points, n_used
