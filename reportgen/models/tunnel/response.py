@@ -65,15 +65,18 @@ def _arc_factor(n: FArray, width: float, radius: float) -> FArray:
 
 
 def _sum_ring_modes(
-    terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int
+    terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int, per_xi: bool = False
 ) -> tuple[CArray, int]:
-    """Sum terms(n) (n on axis 0) over n = 0..N, doubling N until the last half changes the sum < rtol."""
+    """Sum terms(n) (n on axis 0, xi on axis 1) over n = 0..N, doubling N until the last half changes the sum by
+    less than rtol times its largest magnitude (overall, or at each xi when ``per_xi``)."""
     n_hi = n_start
     parts = [terms(np.arange(0, n_hi + 1, dtype=float))]
     while True:
-        total = np.sum(np.concatenate(parts, axis=0), axis=0)
-        half = np.sum(np.concatenate(parts, axis=0)[: n_hi // 2 + 1], axis=0)
-        if np.max(np.abs(total - half)) <= rtol * np.max(np.abs(total)) or n_hi >= n_max:
+        allterms = np.concatenate(parts, axis=0)
+        total = np.sum(allterms, axis=0)
+        change = np.abs(np.sum(allterms[n_hi // 2 + 1 :], axis=0))
+        axes = tuple(range(1, total.ndim)) if per_xi else None
+        if np.all(np.max(change, axis=axes) <= rtol * np.max(np.abs(total), axis=axes)) or n_hi >= n_max:
             return total, n_hi
         parts.append(terms(np.arange(n_hi + 1, 2 * n_hi + 1, dtype=float)))
         n_hi *= 2
@@ -126,7 +129,8 @@ def invert_receptance(
     support_width : float
         Width w of each support's footprint along the circumference [m], > 0 (see the module docstring).
     rtol : float
-        Relative tolerance of the ring-mode sum (doubling criterion) [-].
+        Relative tolerance of the ring-mode sum at each xi, relative to the largest entry there (doubling
+        criterion) [-]. The sum converges like 1/N^2 once N > 2 a / w.
     n_start, n_max : int
         First and largest N tried.
 
@@ -151,7 +155,7 @@ def invert_receptance(
         w = (np.where(n == 0, 0.5, 1.0) * _arc_factor(n, support_width, a) ** 2)[:, None, None, None]
         return np.asarray(w * (pos * ph + neg / ph) / (2.0 * np.pi * a), dtype=np.complex128)
 
-    total, n_used = _sum_ring_modes(terms, rtol, n_start, n_max)
+    total, n_used = _sum_ring_modes(terms, rtol, n_start, n_max, per_xi=True)
     return InvertReceptance(xi=np.atleast_1d(np.asarray(xi, dtype=float)), matrix=total, ring_modes=n_used)
 
 
