@@ -110,7 +110,7 @@ def invert_receptance(
     support_width: float,
     *,
     rtol: float = 1e-3,
-    n_start: int = 16,
+    n_start: int = 8,
     n_max: int = 1024,
 ) -> InvertReceptance:
     """Invert receptance matrix between support points on the inner surface (issue 14, item 2).
@@ -118,9 +118,9 @@ def invert_receptance(
     Parameters
     ----------
     tunnel : Tunnel
-        Geometry and materials.
+        The tunnel whose invert carries the supports.
     xi : array_like, shape (X,)
-        Axial wavenumbers [rad/m].
+        Wavenumbers at which the track model needs the receptance [rad/m].
     omega : float
         Angular frequency [rad/s].
     theta : array_like, shape (J,)
@@ -130,7 +130,9 @@ def invert_receptance(
         Width w of each support's footprint along the circumference [m], > 0 (see the module docstring).
     rtol : float
         Relative tolerance of the ring-mode sum at each xi, relative to the largest entry there (doubling
-        criterion) [-]. The sum converges like 1/N^2 once N > 2 a / w.
+        criterion) [-]. The explicit sum over n <= N is completed by the asymptotic tail
+        sum_{n > N} s_n^2 (C/n + D/n^2) (Kummer's transformation, summed to n = 2^16, C and D fitted on the
+        ring modes 4096 and 8192, where the lining behaves as a half-space under a short-wavelength load).
     n_start, n_max : int
         First and largest N tried.
 
@@ -141,22 +143,53 @@ def invert_receptance(
     """
     if not support_width > 0:
         raise ValueError("support_width must be > 0 (a line force has an infinite driving-point receptance)")
+    xi_a = np.atleast_1d(np.asarray(xi, dtype=float))
     th = np.atleast_1d(np.asarray(theta, dtype=float))
     g = vertical_direction(th)
     gd = g * REFLECT
     a = tunnel.inner_radius
     phase = th[:, None] - th[None, :]
 
-    def terms(n: FArray) -> CArray:
-        h = solve_ring_modes(tunnel, xi, omega, n).compliance(a)  # (X, N, 3, 3)
+    def pair(h: CArray, ph: CArray) -> CArray:
+        """g_j^T H g_k ph + (D g_j)^T H (D g_k) conj(ph), ph = (sums of) e^{i n dtheta}; h (X, N, 3, 3), ph (N, J, J)."""
         pos = np.einsum("ja,xnab,kb->nxjk", g, h, g)
         neg = np.einsum("ja,xnab,kb->nxjk", gd, h, gd)
-        ph = np.exp(1j * n[:, None, None, None] * phase[None, None])
-        w = (np.where(n == 0, 0.5, 1.0) * _arc_factor(n, support_width, a) ** 2)[:, None, None, None]
-        return np.asarray(w * (pos * ph + neg / ph) / (2.0 * np.pi * a), dtype=np.complex128)
+        both = pos * ph[:, None] + neg * np.conj(ph[:, None])
+        out: CArray = np.asarray(both / (2.0 * np.pi * a), dtype=np.complex128)
+        return out
 
-    total, n_used = _sum_ring_modes(terms, rtol, n_start, n_max, per_xi=True)
-    return InvertReceptance(xi=np.atleast_1d(np.asarray(xi, dtype=float)), matrix=total, ring_modes=n_used)
+    def terms(n: FArray) -> CArray:
+        h = solve_ring_modes(tunnel, xi_a, omega, n).compliance(a)
+        w = np.where(n == 0, 0.5, 1.0) * _arc_factor(n, support_width, a) ** 2
+        return w[:, None, None, None] * pair(h, np.exp(1j * n[:, None, None] * phase[None]))
+
+    # Kummer tail: H_n -> C/n + D/n^2 for n >> xi a, k a (fitted on two high modes), summed to n = 2^16.
+    n_ref = np.array([4096.0, 8192.0])
+    h_ref = solve_ring_modes(tunnel, xi_a, omega, n_ref).compliance(a) * n_ref[None, :, None, None]
+    big_d = (h_ref[:, 0] - h_ref[:, 1]) / (1.0 / n_ref[0] - 1.0 / n_ref[1])
+    big_c = h_ref[:, 1] - big_d / n_ref[1]
+    n_all = np.arange(1, 2**16 + 1, dtype=float)
+    ph_all = np.exp(1j * n_all[:, None, None] * phase[None])
+    w_all = _arc_factor(n_all, support_width, a) ** 2
+    cum1 = np.cumsum((w_all / n_all)[:, None, None] * ph_all, axis=0)
+    cum2 = np.cumsum((w_all / n_all**2)[:, None, None] * ph_all, axis=0)
+
+    def tail(n_hi: int) -> CArray:
+        s1, s2 = cum1[-1] - cum1[n_hi - 1], cum2[-1] - cum2[n_hi - 1]
+        out: CArray = pair(big_c[:, None], s1[None])[0] + pair(big_d[:, None], s2[None])[0]
+        return out
+
+    n_hi = n_start
+    parts = [terms(np.arange(0, n_hi + 1, dtype=float))]
+    while True:
+        allterms = np.concatenate(parts, axis=0)
+        total = np.sum(allterms, axis=0) + tail(n_hi)
+        half = np.sum(allterms[: n_hi // 2 + 1], axis=0) + tail(n_hi // 2)
+        change = np.max(np.abs(total - half), axis=(1, 2))
+        if np.all(change <= rtol * np.max(np.abs(total), axis=(1, 2))) or n_hi >= n_max:
+            return InvertReceptance(xi=xi_a, matrix=total, ring_modes=n_hi)
+        parts.append(terms(np.arange(n_hi + 1, 2 * n_hi + 1, dtype=float)))
+        n_hi *= 2
 
 
 def _soil_terms(
@@ -201,9 +234,9 @@ def receiver_response_xi(
     tunnel : Tunnel
         Geometry and materials.
     xi : array_like, shape (X,)
-        Axial wavenumbers [rad/m].
+        Axial wavenumbers of the transform in x [rad/m].
     omega : float
-        Angular frequency [rad/s].
+        Angular frequency of the force [rad/s].
     r, theta : array_like, shape (R,)
         Receivers in cylindrical coordinates about the tunnel axis: radius r >= b [m], angle from the downward
         vertical [rad] (a receiver at horizontal offset y and height z above the axis has r = hypot(y, z),
@@ -319,16 +352,15 @@ def receiver_response(
     r: npt.ArrayLike,
     theta: npt.ArrayLike,
     *,
-    support_width: float = 0.0,
     rtol: float = 1e-3,
-    m_start: int = 16,
     m_max: int = 1024,
 ) -> ReceiverResponse:
     """Point response at x = 0 and line-source transfer mobility at receivers (issue 14, item 4).
 
     u_z(x=0) = (1/2 pi) int u_z(xi) dxi = (1/pi) int_0^inf u_z(xi) dxi (u_z even in xi for a vertical force);
-    int |v_z(x)|^2 dx = (1/2 pi) int |v_z(xi)|^2 dxi (Parseval). Parameters as :func:`receiver_response_xi`;
-    ``rtol`` is the relative tolerance of both the xi quadrature (doubling) and the ring-mode sum.
+    int |v_z(x)|^2 dx = (1/2 pi) int |v_z(xi)|^2 dxi (Parseval). ``r``, ``theta`` as in :func:`receiver_response_xi`
+    (a point force: zero width); ``rtol`` is the relative tolerance of the xi quadrature (doubling the Gauss points
+    per panel from 16 up to ``m_max``) and, divided by 10, of the ring-mode sum.
 
     Returns
     -------
@@ -340,14 +372,12 @@ def receiver_response(
     g = vertical_direction(tt)  # (R, 3)
 
     def fn(xi: FArray) -> tuple[CArray, int]:
-        u, n_used = receiver_response_xi(
-            tunnel, xi, omega, rr, tt, support_width=support_width, rtol=rtol * 0.1
-        )
+        u, n_used = receiver_response_xi(tunnel, xi, omega, rr, tt, rtol=rtol * 0.1)
         uz = np.einsum("xra,ra->xr", u, g)
         return np.concatenate([uz, np.abs(omega * uz) ** 2], axis=1).astype(np.complex128), n_used
 
     dist = float(np.min(rr)) - tunnel.inner_radius
-    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, m_start, m_max)
+    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, 16, m_max)
     nr = rr.size
     disp = val[:nr] / np.pi
     line = val[nr:].real / np.pi
