@@ -143,69 +143,71 @@ def invert_receptance(
     """
     if not support_width > 0:
         raise ValueError("support_width must be > 0 (a line force has an infinite driving-point receptance)")
-    xi_a = np.atleast_1d(np.asarray(xi, dtype=float))
-    th = np.atleast_1d(np.asarray(theta, dtype=float))
-    g = vertical_direction(th)
-    gd = g * REFLECT
-    a = tunnel.inner_radius
-    phase = th[:, None] - th[None, :]
-
-    def pair(h: CArray, ph: CArray) -> CArray:
-        """g_j^T H g_k ph + (D g_j)^T H (D g_k) conj(ph), ph = (sums of) e^{i n dtheta}; h (X, N, 3, 3), ph (N, J, J)."""
-        pos = np.einsum("ja,xnab,kb->nxjk", g, h, g)
-        neg = np.einsum("ja,xnab,kb->nxjk", gd, h, gd)
-        both = pos * ph[:, None] + neg * np.conj(ph[:, None])
-        out: CArray = np.asarray(both / (2.0 * np.pi * a), dtype=np.complex128)
-        return out
-
-    def terms(n: FArray) -> CArray:
-        h = solve_ring_modes(tunnel, xi_a, omega, n).compliance(a)
-        w = np.where(n == 0, 0.5, 1.0) * _arc_factor(n, support_width, a) ** 2
-        return w[:, None, None, None] * pair(h, np.exp(1j * n[:, None, None] * phase[None]))
-
-    # Kummer tail: H_n -> C/n + D/n^2 for n >> xi a, k a (fitted on two high modes), summed to n = 2^16.
-    n_ref = np.array([4096.0, 8192.0])
-    h_ref = solve_ring_modes(tunnel, xi_a, omega, n_ref).compliance(a) * n_ref[None, :, None, None]
-    big_d = (h_ref[:, 0] - h_ref[:, 1]) / (1.0 / n_ref[0] - 1.0 / n_ref[1])
-    big_c = h_ref[:, 1] - big_d / n_ref[1]
-    n_all = np.arange(1, 2**16 + 1, dtype=float)
-    ph_all = np.exp(1j * n_all[:, None, None] * phase[None])
-    w_all = _arc_factor(n_all, support_width, a) ** 2
-    cum1 = np.cumsum((w_all / n_all)[:, None, None] * ph_all, axis=0)
-    cum2 = np.cumsum((w_all / n_all**2)[:, None, None] * ph_all, axis=0)
-
-    def tail(n_hi: int) -> CArray:
-        s1, s2 = cum1[-1] - cum1[n_hi - 1], cum2[-1] - cum2[n_hi - 1]
-        out: CArray = pair(big_c[:, None], s1[None])[0] + pair(big_d[:, None], s2[None])[0]
-        return out
-
+    modal = _InvertModalSum(tunnel, xi, omega, theta, support_width)
     n_hi = n_start
-    parts = [terms(np.arange(0, n_hi + 1, dtype=float))]
+    parts = [modal.terms(np.arange(0, n_hi + 1, dtype=float))]
     while True:
         allterms = np.concatenate(parts, axis=0)
-        total = np.sum(allterms, axis=0) + tail(n_hi)
-        half = np.sum(allterms[: n_hi // 2 + 1], axis=0) + tail(n_hi // 2)
+        total = np.sum(allterms, axis=0) + modal.tail(n_hi)
+        half = np.sum(allterms[: n_hi // 2 + 1], axis=0) + modal.tail(n_hi // 2)
         change = np.max(np.abs(total - half), axis=(1, 2))
         if np.all(change <= rtol * np.max(np.abs(total), axis=(1, 2))) or n_hi >= n_max:
-            return InvertReceptance(xi=xi_a, matrix=total, ring_modes=n_hi)
-        parts.append(terms(np.arange(n_hi + 1, 2 * n_hi + 1, dtype=float)))
+            return InvertReceptance(xi=modal.xi, matrix=total, ring_modes=n_hi)
+        parts.append(modal.terms(np.arange(n_hi + 1, 2 * n_hi + 1, dtype=float)))
         n_hi *= 2
 
 
-def _soil_terms(
-    sol: RingModeSolution, r: float, theta: float, support_width: float, field: str
-) -> CArray:
-    """Ring-mode terms (n, X, 3) of the soil field at (r, theta) for a unit upward force at the invert.
+class _InvertModalSum:
+    """Ring-mode terms of the invert receptance matrix and their asymptotic (Kummer) tail."""
 
-    field "u": displacement (u_r, u_theta, u_x) [m^2/N]; "flux": Re(-sigma_r . v*) density pieces are built by
-    the caller from "sigma" ((sigma_rr, sigma_rtheta, sigma_rx) [1/m]).
-    """
+    def __init__(self, tunnel: Tunnel, xi: npt.ArrayLike, omega: float, theta: npt.ArrayLike, width: float) -> None:
+        self.tunnel, self.omega, self.width = tunnel, omega, width
+        self.xi = np.atleast_1d(np.asarray(xi, dtype=float))
+        th = np.atleast_1d(np.asarray(theta, dtype=float))
+        self.g = vertical_direction(th)
+        self.gd = self.g * REFLECT
+        self.a = tunnel.inner_radius
+        self.phase = th[:, None] - th[None, :]
+        # H_n -> C/n + D/n^2 for n >> xi a, k a: fitted on two high modes; weights summed to n = 2^16.
+        n_ref = np.array([4096.0, 8192.0])
+        h_ref = solve_ring_modes(tunnel, self.xi, omega, n_ref).compliance(self.a) * n_ref[None, :, None, None]
+        self.big_d = (h_ref[:, 0] - h_ref[:, 1]) / (1.0 / n_ref[0] - 1.0 / n_ref[1])
+        self.big_c = h_ref[:, 1] - self.big_d / n_ref[1]
+        n_all = np.arange(1, 2**16 + 1, dtype=float)
+        ph_all = np.exp(1j * n_all[:, None, None] * self.phase[None])
+        w_all = _arc_factor(n_all, width, self.a) ** 2
+        self.cum1 = np.cumsum((w_all / n_all)[:, None, None] * ph_all, axis=0)
+        self.cum2 = np.cumsum((w_all / n_all**2)[:, None, None] * ph_all, axis=0)
+
+    def pair(self, h: CArray, ph: CArray) -> CArray:
+        """g_j^T H g_k ph + (D g_j)^T H (D g_k) conj(ph) / (2 pi a); h (X, N, 3, 3), ph (N, J, J) -> (N, X, J, J)."""
+        pos = np.einsum("ja,xnab,kb->nxjk", self.g, h, self.g)
+        neg = np.einsum("ja,xnab,kb->nxjk", self.gd, h, self.gd)
+        both = pos * ph[:, None] + neg * np.conj(ph[:, None])
+        out: CArray = np.asarray(both / (2.0 * np.pi * self.a), dtype=np.complex128)
+        return out
+
+    def terms(self, n: FArray) -> CArray:
+        """Explicit terms for ring modes n >= 0 (modes -n included), shape (N, X, J, J) [m^2/N]."""
+        h = solve_ring_modes(self.tunnel, self.xi, self.omega, n).compliance(self.a)
+        w = np.where(n == 0, 0.5, 1.0) * _arc_factor(n, self.width, self.a) ** 2
+        return w[:, None, None, None] * self.pair(h, np.exp(1j * n[:, None, None] * self.phase[None]))
+
+    def tail(self, n_hi: int) -> CArray:
+        """Asymptotic sum over n > n_hi, shape (X, J, J) [m^2/N]."""
+        s1 = self.cum1[-1] - self.cum1[n_hi - 1]
+        s2 = self.cum2[-1] - self.cum2[n_hi - 1]
+        out: CArray = self.pair(self.big_c[:, None], s1[None])[0] + self.pair(self.big_d[:, None], s2[None])[0]
+        return out
+
+
+def _soil_terms(sol: RingModeSolution, r: float, theta: float, support_width: float) -> CArray:
+    """Ring-mode terms (n, X, 3) of the soil displacement (u_r, u_theta, u_x) [m^2/N] at (r, theta) for a unit
+    upward force at the invert (modes -n included)."""
     a = sol.tunnel.inner_radius
     n = sol.n
-    state = sol.state(r)  # (X, N, 6, 3)
-    rows = slice(0, 3) if field == "u" else slice(3, 6)
     g0 = vertical_direction(0.0)  # (-1, 0, 0): D g0 = g0
-    resp = state[..., rows, :] @ g0  # (X, N, 3)
+    resp = sol.compliance(r) @ g0  # (X, N, 3)
     s_n = _arc_factor(n, support_width, a) if support_width > 0 else np.ones_like(n)
     fac = (s_n / (2.0 * np.pi * a))[None, :, None]
     ph = np.exp(1j * n * theta)[None, :, None]
@@ -261,7 +263,7 @@ def receiver_response_xi(
 
     def terms(n: FArray) -> CArray:
         sol = solve_ring_modes(tunnel, xi, omega, n)
-        per = [_soil_terms(sol, float(ri), float(ti), support_width, "u") for ri, ti in zip(rr, tt, strict=True)]
+        per = [_soil_terms(sol, float(ri), float(ti), support_width) for ri, ti in zip(rr, tt, strict=True)]
         return np.stack(per, axis=2)  # (n, X, R, 3)
 
     return _sum_ring_modes(terms, rtol, n_start, n_max)
