@@ -12,6 +12,7 @@ from reportgen.models.tunnel import (
     Tunnel,
     invert_receptance,
     power_into_soil,
+    receiver_polar,
     receiver_response,
     solve_ring_modes,
     vertical_direction,
@@ -275,3 +276,22 @@ def test_power_balance_point_force() -> None:
     q_2b, _, _ = power_into_soil(damped, omega, radius=2 * damped.outer_radius, support_width=w)
     assert 0 < q_2b < q_b
     assert vertical_direction(0.0)[0] == -1.0
+
+
+def test_receiver_polar_coordinates() -> None:
+    # Geometry by hand: a receiver 20 m above the axis is at theta = pi (opposite the invert), one level with
+    # the axis 10 m to the side at theta = pi/2, one 3 m below the axis and 4 m to the side at r = 5.
+    r, th = receiver_polar([0.0, 10.0, 4.0], [20.0, 0.0, -3.0])
+    assert np.allclose(r, [20.0, 10.0, 5.0])
+    assert np.allclose(th, [np.pi, np.pi / 2, np.arctan2(4.0, 3.0)])
+
+
+def test_lining_and_soil_fields_meet_at_the_interface() -> None:
+    # Welded interface: displacement and radial traction evaluated from the lining (r -> b-) and from the soil
+    # (r = b) agree; the traction at r = a is minus the applied load (e_r, e_theta, e_x columns).
+    sol = solve_ring_modes(TUNNEL, [0.2, 2.0], 2 * np.pi * 25, [0, 1, 3])
+    b = TUNNEL.outer_radius
+    inner, outer = sol.state(b * (1 - 1e-12)), sol.state(b)
+    assert np.allclose(inner, outer, rtol=1e-6, atol=1e-9 * np.max(np.abs(outer[..., 0:3, :])))
+    at_a = sol.state(TUNNEL.inner_radius)[..., 3:6, :]
+    assert np.allclose(at_a, -np.eye(3), atol=1e-9)

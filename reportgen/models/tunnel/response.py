@@ -47,10 +47,20 @@ __all__ = [
     "power_into_soil",
     "xi_quadrature",
     "vertical_direction",
+    "receiver_polar",
 ]
 
 CArray = npt.NDArray[np.complex128]
 FArray = npt.NDArray[np.float64]
+
+
+def receiver_polar(horizontal_offset: npt.ArrayLike, height: npt.ArrayLike) -> tuple[FArray, FArray]:
+    """Cylindrical position (r [m], theta [rad]) of a receiver at a horizontal offset y [m] from the tunnel axis
+    and a height z [m] above it (z < 0 below the axis): r = hypot(y, z), theta = arctan2(y, -z), theta measured
+    from the downward vertical (the invert direction)."""
+    y = np.asarray(horizontal_offset, dtype=float)
+    z = np.asarray(height, dtype=float)
+    return np.asarray(np.hypot(y, z), dtype=float), np.asarray(np.arctan2(y, -z), dtype=float)
 
 
 def vertical_direction(theta: npt.ArrayLike) -> FArray:
@@ -362,7 +372,7 @@ def receiver_response(
     u_z(x=0) = (1/2 pi) int u_z(xi) dxi = (1/pi) int_0^inf u_z(xi) dxi (u_z even in xi for a vertical force);
     int |v_z(x)|^2 dx = (1/2 pi) int |v_z(xi)|^2 dxi (Parseval). ``r``, ``theta`` as in :func:`receiver_response_xi`
     (a point force: zero width); ``rtol`` is the relative tolerance of the xi quadrature (doubling the Gauss points
-    per panel from 16 up to ``m_max``) and, divided by 10, of the ring-mode sum.
+    per panel from 8 up to ``m_max``) and, divided by 10, of the ring-mode sum.
 
     Returns
     -------
@@ -379,7 +389,7 @@ def receiver_response(
         return np.concatenate([uz, np.abs(omega * uz) ** 2], axis=1).astype(np.complex128), n_used
 
     dist = float(np.min(rr)) - tunnel.inner_radius
-    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, 16, m_max)
+    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, 8, m_max)
     nr = rr.size
     disp = val[:nr] / np.pi
     line = val[nr:].real / np.pi
