@@ -14,6 +14,7 @@ from reportgen.models.tunnel import (
     power_into_soil,
     receiver_polar,
     receiver_response,
+    receiver_response_xi,
     solve_ring_modes,
     vertical_direction,
 )
@@ -295,3 +296,37 @@ def test_lining_and_soil_fields_meet_at_the_interface() -> None:
     assert np.allclose(inner, outer, rtol=1e-6, atol=1e-9 * np.max(np.abs(outer[..., 0:3, :])))
     at_a = sol.state(TUNNEL.inner_radius)[..., 3:6, :]
     assert np.allclose(at_a, -np.eye(3), atol=1e-9)
+
+
+def test_force_off_the_invert_is_stokes() -> None:
+    # A vertical force at theta_k = 0.6 rad on a small cavity wall (position (a sin theta_k, -a cos theta_k))
+    # against Stokes' solution for the relative position; u_z(x = 0) = (1/pi) int_0^inf u_z(xi) dxi on the
+    # module's own quadrature nodes (its convergence is tested above).
+    from reportgen.models.tunnel.response import xi_quadrature
+
+    a, th_k = 0.002, 0.6
+    tunnel = Tunnel(a, 0.001, SOIL, SOIL)
+    omega = 2 * np.pi * 20
+    r, th = np.array([8.0, 10.0]), np.array([2.0, 0.4])
+    nodes, weights = xi_quadrature(tunnel, omega, 8.0, 64)
+    u, _ = receiver_response_xi(tunnel, nodes, omega, r, th, source_theta=th_k)
+    uz = np.einsum("xra,ra->r", u * weights[:, None, None], vertical_direction(th)) / np.pi
+    for i in range(2):
+        dy = r[i] * np.sin(th[i]) - a * np.sin(th_k)
+        dz = -r[i] * np.cos(th[i]) + a * np.cos(th_k)
+        assert uz[i] == pytest.approx(_stokes_zz(SOIL, omega, dy, dz), rel=3e-3)
+
+
+def test_force_off_the_invert_mode_sum_and_mirror() -> None:
+    # The +-n folding with D against a direct sum over n = -40..40 (negative modes solved as such), for a
+    # force at theta_k = 0.5 rad and a receiver at (6 m, 2 rad); and mirror symmetry theta -> -theta
+    # (u_r, u_x even, u_theta odd).
+    xi, omega, th_k = np.array([0.0, 0.7, 2.5]), 2 * np.pi * 30, 0.5
+    u, _ = receiver_response_xi(TUNNEL, xi, omega, [6.0], [2.0], source_theta=th_k, rtol=1e-10, n_max=64)
+    n = np.arange(-40, 41)
+    comp = solve_ring_modes(TUNNEL, xi, omega, n).compliance(6.0)
+    ph = np.exp(1j * n * (2.0 - th_k))[None, :, None]
+    direct = np.sum((comp @ vertical_direction(th_k)) * ph, axis=1) / (2 * np.pi * TUNNEL.inner_radius)
+    assert np.allclose(u[:, 0], direct, rtol=1e-6, atol=1e-9 * np.max(np.abs(direct)))
+    mirror, _ = receiver_response_xi(TUNNEL, xi, omega, [6.0], [-2.0], source_theta=-th_k, rtol=1e-10, n_max=64)
+    assert np.allclose(mirror[:, 0] * REFLECT, u[:, 0], rtol=1e-9, atol=1e-12 * np.max(np.abs(u)))

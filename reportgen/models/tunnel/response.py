@@ -211,19 +211,19 @@ class _InvertModalSum:
         return out
 
 
-def _soil_terms(sol: RingModeSolution, r: float, theta: float, support_width: float) -> CArray:
+def _soil_terms(sol: RingModeSolution, r: float, theta: float, support_width: float, source: float) -> CArray:
     """Ring-mode terms (n, X, 3) of the soil displacement (u_r, u_theta, u_x) [m^2/N] at (r, theta) for a unit
-    upward force at the invert (modes -n included)."""
+    upward force on the inner surface at angle ``source`` (modes -n included)."""
     a = sol.tunnel.inner_radius
     n = sol.n
-    g0 = vertical_direction(0.0)  # (-1, 0, 0): D g0 = g0
-    resp = sol.compliance(r) @ g0  # (X, N, 3)
+    g_k = vertical_direction(source)
+    comp = sol.compliance(r)
+    pos = comp @ g_k  # (X, N, 3)
+    neg = (comp @ (g_k * REFLECT)) * REFLECT
     s_n = _arc_factor(n, support_width, a) if support_width > 0 else np.ones_like(n)
     fac = (s_n / (2.0 * np.pi * a))[None, :, None]
-    ph = np.exp(1j * n * theta)[None, :, None]
-    pos = resp * ph
-    neg = resp * REFLECT / ph
-    both = np.where((n == 0)[None, :, None], pos, pos + neg)
+    ph = np.exp(1j * n * (theta - source))[None, :, None]
+    both = np.where((n == 0)[None, :, None], pos, pos * ph + neg / ph)
     return np.asarray(np.moveaxis(fac * both, 1, 0), dtype=np.complex128)
 
 
@@ -234,12 +234,13 @@ def receiver_response_xi(
     r: npt.ArrayLike,
     theta: npt.ArrayLike,
     *,
+    source_theta: float = 0.0,
     support_width: float = 0.0,
     rtol: float = 1e-4,
     n_start: int = 8,
     n_max: int = 512,
 ) -> tuple[CArray, int]:
-    """Soil displacement at receivers (r, theta) for a unit upward vertical force on the invert, per xi.
+    """Soil displacement at receivers (r, theta) for a unit upward vertical force on the inner surface, per xi.
 
     Parameters
     ----------
@@ -253,6 +254,9 @@ def receiver_response_xi(
         Receivers in cylindrical coordinates about the tunnel axis: radius r >= b [m], angle from the downward
         vertical [rad] (a receiver at horizontal offset y and height z above the axis has r = hypot(y, z),
         theta = arctan2(y, -z)).
+    source_theta : float
+        Angle of the force from the invert [rad] (default 0: the invert; a track support at horizontal
+        distance y from the centre line is at arcsin(y / a)).
     support_width : float
         Width of the loaded arc on the invert [m]; 0 for a line force (the default).
     rtol : float
@@ -273,7 +277,10 @@ def receiver_response_xi(
 
     def terms(n: FArray) -> CArray:
         sol = solve_ring_modes(tunnel, xi, omega, n)
-        per = [_soil_terms(sol, float(ri), float(ti), support_width) for ri, ti in zip(rr, tt, strict=True)]
+        per = [
+            _soil_terms(sol, float(ri), float(ti), support_width, source_theta)
+            for ri, ti in zip(rr, tt, strict=True)
+        ]
         return np.stack(per, axis=2)  # (n, X, R, 3)
 
     return _sum_ring_modes(terms, rtol, n_start, n_max)
