@@ -18,12 +18,14 @@ receptance matrix is symmetric. With :math:`w = 0` (a line force) the driving-po
 logarithmically in :math:`n` (a line load on an elastic surface has a logarithmic displacement singularity),
 so the invert receptance needs :math:`w > 0`; receivers in the soil converge for :math:`w = 0`.
 
-Ring-mode sums run over :math:`n = -N..N` with :math:`H_{-n} = D H_n D`; :math:`N` is doubled until the sum
-changes by less than the relative tolerance (``ring_modes`` in the results is the :math:`N` used).
+Ring-mode sums run over :math:`n = -N..N` with :math:`H_{-n} = D H_n D`; :math:`N` grows by blocks of
+:math:`\max(8, N/2)` modes until the last block changes the sum by less than the relative tolerance (the invert
+receptance doubles :math:`N` and adds an asymptotic tail); ``ring_modes`` in the results is the :math:`N` used.
 
 Wavenumber integrals (even integrands in :math:`\xi` for vertical loads and vertical responses) use
-Gauss-Legendre panels between the break points :math:`0, \mathrm{Re}\,k_p, \mathrm{Re}\,k_s, 2\mathrm{Re}\,k_s,
-\xi_{max}` of the soil, mapped by :math:`\xi = A + (B-A)(1-\cos\pi s)/2` so that the inverse square-root
+Gauss-Legendre panels between the break points :math:`0, \mathrm{Re}\,k_p, \mathrm{Re}\,k_s,
+\mathrm{Re}\,k_s + 4/d, \xi_{max} = \mathrm{Re}\,k_s + 30/d` of the soil (:math:`d` the distance from the
+loaded surface to the evaluation radius), mapped by :math:`\xi = A + (B-A)(1-\cos\pi s)/2` so that the inverse square-root
 behaviour at the body-wave wavenumbers is integrated smoothly; the number of points per panel is doubled until
 the result changes by less than the tolerance.
 """
@@ -75,21 +77,20 @@ def _arc_factor(n: FArray, width: float, radius: float) -> FArray:
 
 
 def _sum_ring_modes(
-    terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int, per_xi: bool = False
+    terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int, floor: float = 0.0
 ) -> tuple[CArray, int]:
-    """Sum terms(n) (n on axis 0, xi on axis 1) over n = 0..N, doubling N until the last half changes the sum by
-    less than rtol times its largest magnitude (overall, or at each xi when ``per_xi``)."""
+    """Sum terms(n) (n on axis 0) over n = 0..N, adding blocks of max(8, N/2) modes until the last block changes
+    the sum by less than rtol times max(its largest magnitude, floor)."""
     n_hi = n_start
     parts = [terms(np.arange(0, n_hi + 1, dtype=float))]
     while True:
-        allterms = np.concatenate(parts, axis=0)
-        total = np.sum(allterms, axis=0)
-        change = np.abs(np.sum(allterms[n_hi // 2 + 1 :], axis=0))
-        axes = tuple(range(1, total.ndim)) if per_xi else None
-        if np.all(np.max(change, axis=axes) <= rtol * np.max(np.abs(total), axis=axes)) or n_hi >= n_max:
+        total = np.sum(np.concatenate(parts, axis=0), axis=0)
+        change = np.max(np.abs(np.sum(parts[-1], axis=0))) if len(parts) > 1 else np.inf
+        if change <= rtol * max(float(np.max(np.abs(total))), floor) or n_hi >= n_max:
             return total, n_hi
-        parts.append(terms(np.arange(n_hi + 1, 2 * n_hi + 1, dtype=float)))
-        n_hi *= 2
+        step = max(8, n_hi // 2)
+        parts.append(terms(np.arange(n_hi + 1, n_hi + step + 1, dtype=float)))
+        n_hi += step
 
 
 @dataclass(frozen=True)
@@ -237,7 +238,7 @@ def receiver_response_xi(
     source_theta: float = 0.0,
     support_width: float = 0.0,
     rtol: float = 1e-4,
-    n_start: int = 8,
+    floor: float = 0.0,
     n_max: int = 512,
 ) -> tuple[CArray, int]:
     """Soil displacement at receivers (r, theta) for a unit upward vertical force on the inner surface, per xi.
@@ -260,9 +261,12 @@ def receiver_response_xi(
     support_width : float
         Width of the loaded arc on the invert [m]; 0 for a line force (the default).
     rtol : float
-        Relative tolerance of the ring-mode sum [-].
-    n_start, n_max : int
-        First and largest N tried.
+        Relative tolerance of the ring-mode sum [-] (N doubled from 8).
+    floor : float
+        Displacement magnitude [m^2/N] the tolerance is relative to when it exceeds the largest value on this
+        xi grid (so that a grid of tiny values, e.g. far in the evanescent range, is not over-resolved).
+    n_max : int
+        Largest N tried.
 
     Returns
     -------
@@ -283,7 +287,7 @@ def receiver_response_xi(
         ]
         return np.stack(per, axis=2)  # (n, X, R, 3)
 
-    return _sum_ring_modes(terms, rtol, n_start, n_max)
+    return _sum_ring_modes(terms, rtol, 8, n_max, floor)
 
 
 def xi_quadrature(tunnel: Tunnel, omega: float, distance: float, points_per_panel: int) -> tuple[FArray, FArray]:
@@ -296,20 +300,31 @@ def xi_quadrature(tunnel: Tunnel, omega: float, distance: float, points_per_pane
     omega : float
         Angular frequency [rad/s].
     distance : float
-        Shortest distance from the loaded surface to the evaluation radius [m]; the integrand decays like
-        exp(-xi distance) beyond the S-wavenumber, so xi_max = 2 Re k_s + 40 / distance.
+        Shortest distance from the loaded surface to the evaluation radius [m]; beyond the S-wavenumber the
+        integrand decays like exp(-sqrt(xi^2 - k_s^2) distance), so the panels end at
+        xi_max = Re k_s + 30 / distance (a factor e^-30), with a break point at Re k_s + 4 / distance.
     points_per_panel : int
         Gauss-Legendre points per panel.
     """
+    edges = _xi_edges(tunnel, omega, distance)
+    parts = [_panel_rule(lo, hi, points_per_panel) for lo, hi in zip(edges[:-1], edges[1:], strict=True)]
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+
+
+def _xi_edges(tunnel: Tunnel, omega: float, distance: float) -> FArray:
+    """Panel break points [rad/m], see :func:`xi_quadrature`."""
     kp, ks = tunnel.soil.wavenumbers(omega)
-    xi_max = 2.0 * ks.real + 40.0 / max(distance, 1e-6)
-    edges = np.array([0.0, kp.real, ks.real, 2.0 * ks.real, xi_max])
-    s, w = np.polynomial.legendre.leggauss(points_per_panel)
+    span = 1.0 / max(distance, 1e-6)
+    return np.array([0.0, kp.real, ks.real, ks.real + 4.0 * span, ks.real + 30.0 * span])
+
+
+def _panel_rule(lo: float, hi: float, m: int) -> tuple[FArray, FArray]:
+    """m-point Gauss-Legendre rule on [lo, hi] in s, mapped by xi = lo + (hi - lo)(1 - cos pi s)/2."""
+    s, w = np.polynomial.legendre.leggauss(m)
     s, w = (s + 1.0) / 2.0, w / 2.0
-    lo, hi = edges[:-1, None], edges[1:, None]
     nodes = lo + (hi - lo) * (1.0 - np.cos(np.pi * s)) / 2.0
     weights = (hi - lo) * np.pi * np.sin(np.pi * s) / 2.0 * w
-    return nodes.ravel(), weights.ravel()
+    return nodes, weights
 
 
 def _integrate_xi(
@@ -321,20 +336,37 @@ def _integrate_xi(
     m_start: int,
     m_max: int,
 ) -> tuple[CArray, int, int]:
-    """Integral over xi >= 0 of fn(xi) (xi on axis 0), doubling the panel points until converged (< rtol)."""
-    m = m_start
-    nodes, weights = xi_quadrature(tunnel, omega, distance, m)
-    vals, n_used = fn(nodes)
-    prev = np.tensordot(weights, vals, axes=(0, 0))
+    """Integral over xi >= 0 of fn(xi) (xi on axis 0). The points of each panel are doubled until its change
+    is below rtol times the magnitude of the whole integral (per output element), independently per panel."""
+    edges = _xi_edges(tunnel, omega, distance)
+    n_panels = edges.size - 1
+    m = [m_start] * n_panels
+    prev: list[CArray | None] = [None] * n_panels
+    cur: list[CArray] = []
+    todo = list(range(n_panels))
+    n_used = 0
     while True:
-        m *= 2
-        nodes, weights = xi_quadrature(tunnel, omega, distance, m)
-        vals, n_new = fn(nodes)
+        rules = [_panel_rule(edges[p], edges[p + 1], m[p]) for p in todo]
+        vals, n_new = fn(np.concatenate([r[0] for r in rules]))
         n_used = max(n_used, n_new)
-        cur = np.tensordot(weights, vals, axes=(0, 0))
-        if np.all(np.abs(cur - prev) <= rtol * np.abs(cur)) or m >= m_max:
-            return np.asarray(cur, dtype=np.complex128), 4 * m, n_used
-        prev = cur
+        start = 0
+        for p, (nodes, weights) in zip(todo, rules, strict=True):
+            value = np.tensordot(weights, vals[start : start + nodes.size], axes=(0, 0))
+            start += nodes.size
+            if len(cur) < n_panels:
+                cur.append(value)
+            else:
+                prev[p], cur[p] = cur[p], value
+        total = np.sum(np.stack(cur), axis=0)
+        still = []
+        for p in todo:
+            old = prev[p]
+            if old is None or (np.any(np.abs(cur[p] - old) > rtol * np.abs(total)) and m[p] < m_max):
+                m[p] *= 2
+                still.append(p)
+        if not still:
+            return np.asarray(total, dtype=np.complex128), int(sum(m)), n_used
+        todo = still
 
 
 @dataclass(frozen=True)
@@ -390,8 +422,11 @@ def receiver_response(
     tt = np.atleast_1d(np.asarray(theta, dtype=float))
     g = vertical_direction(tt)  # (R, 3)
 
+    scale = [0.0]  # largest |u| met so far: the ring-mode tolerance is relative to it
+
     def fn(xi: FArray) -> tuple[CArray, int]:
-        u, n_used = receiver_response_xi(tunnel, xi, omega, rr, tt, rtol=rtol * 0.1)
+        u, n_used = receiver_response_xi(tunnel, xi, omega, rr, tt, rtol=rtol * 0.1, floor=scale[0])
+        scale[0] = max(scale[0], float(np.max(np.abs(u))))
         uz = np.einsum("xra,ra->xr", u, g)
         return np.concatenate([uz, np.abs(omega * uz) ** 2], axis=1).astype(np.complex128), n_used
 
@@ -463,11 +498,15 @@ def power_into_soil(
     """
     rad = tunnel.outer_radius if radius is None else float(radius)
 
+    scale = [0.0]  # largest flux density met so far: the ring-mode tolerance is relative to it
+
     def fn(xi: FArray) -> tuple[CArray, int]:
         def terms(n: FArray) -> CArray:
             return _flux_terms(solve_ring_modes(tunnel, xi, omega, n), rad, support_width)
 
-        return _sum_ring_modes(terms, rtol * 0.1, 8, 512)
+        total, n_used = _sum_ring_modes(terms, rtol * 0.1, 8, 512, scale[0])
+        scale[0] = max(scale[0], float(np.max(np.abs(total))))
+        return total, n_used
 
     dist = max(rad - tunnel.inner_radius, 1e-3 * tunnel.inner_radius)
     val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, m_start, m_max)
