@@ -32,6 +32,7 @@ the result changes by less than the tolerance.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -145,7 +146,7 @@ def invert_receptance(
         sum_{n > N} s_n^2 (C/n + D/n^2) (Kummer's transformation, summed to n = 2^16, C and D fitted on the
         ring modes 4096 and 8192, where the lining behaves as a half-space under a short-wavelength load).
     n_start, n_max : int
-        First and largest N tried.
+        First and largest N tried (N = n_start 2^k; n_max < 2^15).
 
     Returns
     -------
@@ -154,7 +155,7 @@ def invert_receptance(
     """
     if not support_width > 0:
         raise ValueError("support_width must be > 0 (a line force has an infinite driving-point receptance)")
-    modal = _InvertModalSum(tunnel, xi, omega, theta, support_width)
+    modal = _InvertModalSum(tunnel, xi, omega, theta, support_width, (n_start, n_max))
     n_hi = n_start
     parts = [modal.terms(np.arange(0, n_hi + 1, dtype=float))]
     while True:
@@ -171,7 +172,10 @@ def invert_receptance(
 class _InvertModalSum:
     """Ring-mode terms of the invert receptance matrix and their asymptotic (Kummer) tail."""
 
-    def __init__(self, tunnel: Tunnel, xi: npt.ArrayLike, omega: float, theta: npt.ArrayLike, width: float) -> None:
+    def __init__(
+        self, tunnel: Tunnel, xi: npt.ArrayLike, omega: float, theta: npt.ArrayLike, width: float, n_range: tuple[int, int]
+    ) -> None:
+        n_start, n_max = n_range
         self.tunnel, self.omega, self.width = tunnel, omega, width
         self.xi = np.atleast_1d(np.asarray(xi, dtype=float))
         th = np.atleast_1d(np.asarray(theta, dtype=float))
@@ -184,11 +188,10 @@ class _InvertModalSum:
         h_ref = solve_ring_modes(tunnel, self.xi, omega, n_ref).compliance(self.a) * n_ref[None, :, None, None]
         self.big_d = (h_ref[:, 0] - h_ref[:, 1]) / (1.0 / n_ref[0] - 1.0 / n_ref[1])
         self.big_c = h_ref[:, 1] - self.big_d / n_ref[1]
-        n_all = np.arange(1, 2**16 + 1, dtype=float)
-        ph_all = np.exp(1j * n_all[:, None, None] * self.phase[None])
-        w_all = _arc_factor(n_all, width, self.a) ** 2
-        self.cum1 = np.cumsum((w_all / n_all)[:, None, None] * ph_all, axis=0)
-        self.cum2 = np.cumsum((w_all / n_all**2)[:, None, None] * ph_all, axis=0)
+        deltas, self.inverse = np.unique(np.round(self.phase, 12), return_inverse=True)
+        doublings = {n_start * 2**k for k in range(16) if n_start * 2 ** (k - 1) < n_max}
+        self.levels = tuple(sorted({n_start // 2} | doublings))
+        self.sums = _tail_sums(tuple(float(d) for d in deltas), float(width), float(self.a), self.levels)
 
     def pair(self, h: CArray, ph: CArray) -> CArray:
         """g_j^T H g_k ph + (D g_j)^T H (D g_k) conj(ph) / (2 pi a); h (X, N, 3, 3), ph (N, J, J) -> (N, X, J, J)."""
@@ -206,10 +209,30 @@ class _InvertModalSum:
 
     def tail(self, n_hi: int) -> CArray:
         """Asymptotic sum over n > n_hi, shape (X, J, J) [m^2/N]."""
-        s1 = self.cum1[-1] - self.cum1[n_hi - 1]
-        s2 = self.cum2[-1] - self.cum2[n_hi - 1]
+        level = self.levels.index(n_hi)
+        shape = self.phase.shape
+        s1 = self.sums[level, 0][self.inverse].reshape(shape)
+        s2 = self.sums[level, 1][self.inverse].reshape(shape)
         out: CArray = self.pair(self.big_c[:, None], s1[None])[0] + self.pair(self.big_d[:, None], s2[None])[0]
         return out
+
+
+@functools.lru_cache(maxsize=64)
+def _tail_sums(deltas: tuple[float, ...], width: float, radius: float, levels: tuple[int, ...]) -> CArray:
+    """S_p(N, d) = sum_{n=N+1}^{2^16} s_n^2 e^{i n d} / n^p, p = 1, 2, for N in levels: shape (L, 2, len(deltas)).
+
+    Independent of frequency and wavenumber, so cached per (support angles, width, radius)."""
+    n = np.arange(1, 2**16 + 1, dtype=float)
+    w = _arc_factor(n, width, radius) ** 2
+    d = np.asarray(deltas, dtype=float)
+    out = np.empty((len(levels), 2, d.size), dtype=np.complex128)
+    for start in range(0, d.size, 16):
+        ph = np.exp(1j * n[:, None] * d[None, start : start + 16])
+        for p in (1, 2):
+            rev = np.cumsum(((w / n**p)[:, None] * ph)[::-1], axis=0)[::-1]  # rev[i] = sum over n >= i + 1
+            out[:, p - 1, start : start + 16] = rev[list(levels)]
+    out.setflags(write=False)
+    return out
 
 
 def _soil_terms(sol: RingModeSolution, r: float, theta: float, support_width: float, source: float) -> CArray:
