@@ -89,7 +89,8 @@ class RingModeSolution:
     """Amplitudes of the nine potentials per unit inner-surface traction, on a (xi, n) grid.
 
     ``coefficients[i, m, :, c]`` are the (scaled) amplitudes (lining I_n: phi, psi, chi; lining K_n: phi, psi,
-    chi; soil K_n: phi, psi, chi) for xi[i], n[m] and a unit traction t = e_c (c = r, theta, x) [N/m^2].
+    chi; soil K_n: phi, psi, chi) for the wavenumber ``xi[i]``, the ring mode ``n[m]`` and a unit traction
+    t = e_c (c = r, theta, x) [N/m^2].
     """
 
     tunnel: Tunnel

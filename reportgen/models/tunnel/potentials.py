@@ -181,8 +181,8 @@ def state_matrix(table: RadialTable, kind: Literal["I", "K"], r: float, r0: floa
     Returns
     -------
     ndarray, complex, shape (X, N, 6, 3)
-        Rows (u_r, u_theta, u_x) [m per unit amplitude] and (sigma_rr, sigma_rtheta, sigma_rx) [N/m^2 per unit
-        amplitude]; columns the potentials (phi, psi, chi).
+        Per unit (normalised) potential amplitude: rows (u_r, u_theta, u_x) [m] and (sigma_rr, sigma_rtheta,
+        sigma_rx) [N/m^2]; columns the potentials (phi, psi, chi).
     """
     medium, omega = table.medium, table.omega
     xx = table.xi[:, None] + np.zeros((1, table.n.size))

@@ -25,9 +25,9 @@ receptance doubles :math:`N` and adds an asymptotic tail); ``ring_modes`` in the
 Wavenumber integrals (even integrands in :math:`\xi` for vertical loads and vertical responses) use
 Gauss-Legendre panels between the break points :math:`0, \mathrm{Re}\,k_p, \mathrm{Re}\,k_s,
 \mathrm{Re}\,k_s + 4/d, \xi_{max} = \mathrm{Re}\,k_s + 30/d` of the soil (:math:`d` the distance from the
-loaded surface to the evaluation radius), mapped by :math:`\xi = A + (B-A)(1-\cos\pi s)/2` so that the inverse square-root
-behaviour at the body-wave wavenumbers is integrated smoothly; the number of points per panel is doubled until
-the result changes by less than the tolerance.
+loaded surface to the evaluation radius), mapped by :math:`\xi = A + (B-A)(1-\cos\pi s)/2` so that the
+inverse square-root behaviour at the body-wave wavenumbers is integrated smoothly; the number of points of each
+panel is doubled until its change is below the tolerance times the whole integral.
 """
 
 from __future__ import annotations
@@ -173,7 +173,13 @@ class _InvertModalSum:
     """Ring-mode terms of the invert receptance matrix and their asymptotic (Kummer) tail."""
 
     def __init__(
-        self, tunnel: Tunnel, xi: npt.ArrayLike, omega: float, theta: npt.ArrayLike, width: float, n_range: tuple[int, int]
+        self,
+        tunnel: Tunnel,
+        xi: npt.ArrayLike,
+        omega: float,
+        theta: npt.ArrayLike,
+        width: float,
+        n_range: tuple[int, int],
     ) -> None:
         n_start, n_max = n_range
         self.tunnel, self.omega, self.width = tunnel, omega, width
