@@ -1,0 +1,542 @@
+r"""Invert receptance matrix, soil response at receivers, line-source transfer mobility and power into the soil.
+
+Built on :func:`reportgen.models.tunnel.pip.solve_ring_modes` (conventions there: :math:`e^{-i\omega t}`,
+:math:`e^{i\xi x}`, :math:`\theta` from the invert, upward vertical :math:`u_z = -\cos\theta u_r + \sin\theta
+u_\theta`).
+
+Loads
+-----
+A vertical (upward, unit) force per unit length :math:`\tilde F(\xi)` acting on the inner surface at
+:math:`\theta_k` is spread uniformly over an arc of width :math:`w` (the support's footprint, arc angle
+:math:`\Delta = w/a`) with its direction fixed at the arc's centre. Its ring-mode traction amplitudes are
+
+.. math:: \tilde t_n = \frac{\tilde F}{2\pi a}\, s_n\, e^{-in\theta_k}\, g_k, \qquad
+   s_n = \frac{\sin(n\Delta/2)}{n\Delta/2}, \qquad g_k = (-\cos\theta_k, \sin\theta_k, 0),
+
+and the displacement seen at :math:`\theta_j` is averaged over the same arc (factor :math:`s_n` again), so the
+receptance matrix is symmetric. With :math:`w = 0` (a line force) the driving-point sum diverges
+logarithmically in :math:`n` (a line load on an elastic surface has a logarithmic displacement singularity),
+so the invert receptance needs :math:`w > 0`; receivers in the soil converge for :math:`w = 0`.
+
+Ring-mode sums run over :math:`n = -N..N` with :math:`H_{-n} = D H_n D`; :math:`N` grows by blocks of
+:math:`\max(8, N/2)` modes until the last block changes the sum by less than the relative tolerance (the invert
+receptance doubles :math:`N` and adds an asymptotic tail); ``ring_modes`` in the results is the :math:`N` used.
+
+Wavenumber integrals (even integrands in :math:`\xi` for vertical loads and vertical responses) use
+Gauss-Legendre panels between the break points :math:`0, \mathrm{Re}\,k_p, \mathrm{Re}\,k_s,
+\mathrm{Re}\,k_s + 4/d, \xi_{max} = \mathrm{Re}\,k_s + 30/d` of the soil (:math:`d` the distance from the
+loaded surface to the evaluation radius), mapped by :math:`\xi = A + (B-A)(1-\cos\pi s)/2` so that the
+inverse square-root behaviour at the body-wave wavenumbers is integrated smoothly; the number of points of each
+panel is doubled until its change is below the tolerance times the whole integral.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from reportgen.models.tunnel.pip import REFLECT, RingModeSolution, Tunnel, solve_ring_modes
+
+__all__ = [
+    "InvertReceptance",
+    "ReceiverResponse",
+    "invert_receptance",
+    "receiver_response_xi",
+    "receiver_response",
+    "power_into_soil",
+    "xi_quadrature",
+    "vertical_direction",
+    "receiver_polar",
+]
+
+CArray = npt.NDArray[np.complex128]
+FArray = npt.NDArray[np.float64]
+
+
+def receiver_polar(horizontal_offset: npt.ArrayLike, height: npt.ArrayLike) -> tuple[FArray, FArray]:
+    """Cylindrical position (r [m], theta [rad]) of a receiver at a horizontal offset y [m] from the tunnel axis
+    and a height z [m] above it (z < 0 below the axis): r = hypot(y, z), theta = arctan2(y, -z), theta measured
+    from the downward vertical (the invert direction)."""
+    y = np.asarray(horizontal_offset, dtype=float)
+    z = np.asarray(height, dtype=float)
+    return np.asarray(np.hypot(y, z), dtype=float), np.asarray(np.arctan2(y, -z), dtype=float)
+
+
+def vertical_direction(theta: npt.ArrayLike) -> FArray:
+    """Upward unit vector in the local (r, theta, x) basis at angle theta [rad] from the invert, shape (..., 3)."""
+    th = np.asarray(theta, dtype=float)
+    return np.stack([-np.cos(th), np.sin(th), np.zeros_like(th)], axis=-1)
+
+
+def _arc_factor(n: FArray, width: float, radius: float) -> FArray:
+    """s_n = sinc(n w / (2 a)) of a uniform load over an arc of width w [m] on radius a [m]."""
+    return np.asarray(np.sinc(n * width / (2.0 * np.pi * radius)), dtype=float)
+
+
+def _sum_ring_modes(
+    terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int, floor: float = 0.0
+) -> tuple[CArray, int]:
+    """Sum terms(n) (n on axis 0) over n = 0..N, adding blocks of max(8, N/2) modes until the last block changes
+    the sum by less than rtol times max(its largest magnitude, floor)."""
+    n_hi = n_start
+    parts = [terms(np.arange(0, n_hi + 1, dtype=float))]
+    while True:
+        total = np.sum(np.concatenate(parts, axis=0), axis=0)
+        change = np.max(np.abs(np.sum(parts[-1], axis=0))) if len(parts) > 1 else np.inf
+        if change <= rtol * max(float(np.max(np.abs(total))), floor) or n_hi >= n_max:
+            return total, n_hi
+        step = max(8, n_hi // 2)
+        parts.append(terms(np.arange(n_hi + 1, n_hi + step + 1, dtype=float)))
+        n_hi += step
+
+
+@dataclass(frozen=True)
+class InvertReceptance:
+    """Vertical receptance matrix of the invert in the (xi, omega) domain.
+
+    Attributes
+    ----------
+    xi : ndarray, shape (X,)
+        Wavenumbers [rad/m].
+    matrix : ndarray, complex, shape (X, J, J)
+        u_z(theta_j) / F(theta_k) [m^2/N]: vertical displacement (transform in x, [m^2]) at theta_j per unit
+        vertical force (transform of a force per unit length, [N]) at theta_k; symmetric (reciprocity).
+    ring_modes : int
+        Highest ring mode N used.
+    """
+
+    xi: FArray
+    matrix: CArray
+    ring_modes: int
+
+
+def invert_receptance(
+    tunnel: Tunnel,
+    xi: npt.ArrayLike,
+    omega: float,
+    theta: npt.ArrayLike,
+    support_width: float,
+    *,
+    rtol: float = 1e-3,
+    n_start: int = 8,
+    n_max: int = 1024,
+) -> InvertReceptance:
+    """Invert receptance matrix between support points on the inner surface (issue 14, item 2).
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        The tunnel whose invert carries the supports.
+    xi : array_like, shape (X,)
+        Wavenumbers at which the track model needs the receptance [rad/m].
+    omega : float
+        Angular frequency [rad/s].
+    theta : array_like, shape (J,)
+        Angles of the support points from the invert [rad] (theta = arcsin(y/a) for a support at horizontal
+        distance y from the vertical centre line).
+    support_width : float
+        Width w of each support's footprint along the circumference [m], > 0 (see the module docstring).
+    rtol : float
+        Relative tolerance of the ring-mode sum at each xi, relative to the largest entry there (doubling
+        criterion) [-]. The explicit sum over n <= N is completed by the asymptotic tail
+        sum_{n > N} s_n^2 (C/n + D/n^2) (Kummer's transformation, summed to n = 2^16, C and D fitted on the
+        ring modes 4096 and 8192, where the lining behaves as a half-space under a short-wavelength load).
+    n_start, n_max : int
+        First and largest N tried (N = n_start 2^k; n_max < 2^15).
+
+    Returns
+    -------
+    InvertReceptance
+        ``matrix[i, j, k]`` [m^2/N] and the N used.
+    """
+    if not support_width > 0:
+        raise ValueError("support_width must be > 0 (a line force has an infinite driving-point receptance)")
+    modal = _InvertModalSum(tunnel, xi, omega, theta, support_width, (n_start, n_max))
+    n_hi = n_start
+    parts = [modal.terms(np.arange(0, n_hi + 1, dtype=float))]
+    while True:
+        allterms = np.concatenate(parts, axis=0)
+        total = np.sum(allterms, axis=0) + modal.tail(n_hi)
+        half = np.sum(allterms[: n_hi // 2 + 1], axis=0) + modal.tail(n_hi // 2)
+        change = np.max(np.abs(total - half), axis=(1, 2))
+        if np.all(change <= rtol * np.max(np.abs(total), axis=(1, 2))) or n_hi >= n_max:
+            return InvertReceptance(xi=modal.xi, matrix=total, ring_modes=n_hi)
+        parts.append(modal.terms(np.arange(n_hi + 1, 2 * n_hi + 1, dtype=float)))
+        n_hi *= 2
+
+
+class _InvertModalSum:
+    """Ring-mode terms of the invert receptance matrix and their asymptotic (Kummer) tail."""
+
+    def __init__(
+        self,
+        tunnel: Tunnel,
+        xi: npt.ArrayLike,
+        omega: float,
+        theta: npt.ArrayLike,
+        width: float,
+        n_range: tuple[int, int],
+    ) -> None:
+        n_start, n_max = n_range
+        self.tunnel, self.omega, self.width = tunnel, omega, width
+        self.xi = np.atleast_1d(np.asarray(xi, dtype=float))
+        th = np.atleast_1d(np.asarray(theta, dtype=float))
+        self.g = vertical_direction(th)
+        self.gd = self.g * REFLECT
+        self.a = tunnel.inner_radius
+        self.phase = th[:, None] - th[None, :]
+        # H_n -> C/n + D/n^2 for n >> xi a, k a: fitted on two high modes; weights summed to n = 2^16.
+        n_ref = np.array([4096.0, 8192.0])
+        h_ref = solve_ring_modes(tunnel, self.xi, omega, n_ref).compliance(self.a) * n_ref[None, :, None, None]
+        self.big_d = (h_ref[:, 0] - h_ref[:, 1]) / (1.0 / n_ref[0] - 1.0 / n_ref[1])
+        self.big_c = h_ref[:, 1] - self.big_d / n_ref[1]
+        deltas, self.inverse = np.unique(np.round(self.phase, 12), return_inverse=True)
+        doublings = {n_start * 2**k for k in range(16) if n_start * 2 ** (k - 1) < n_max}
+        self.levels = tuple(sorted({n_start // 2} | doublings))
+        self.sums = _tail_sums(tuple(float(d) for d in deltas), float(width), float(self.a), self.levels)
+
+    def pair(self, h: CArray, ph: CArray) -> CArray:
+        """g_j^T H g_k ph + (D g_j)^T H (D g_k) conj(ph) / (2 pi a); h (X, N, 3, 3), ph (N, J, J) -> (N, X, J, J)."""
+        pos = np.einsum("ja,xnab,kb->nxjk", self.g, h, self.g)
+        neg = np.einsum("ja,xnab,kb->nxjk", self.gd, h, self.gd)
+        both = pos * ph[:, None] + neg * np.conj(ph[:, None])
+        out: CArray = np.asarray(both / (2.0 * np.pi * self.a), dtype=np.complex128)
+        return out
+
+    def terms(self, n: FArray) -> CArray:
+        """Explicit terms for ring modes n >= 0 (modes -n included), shape (N, X, J, J) [m^2/N]."""
+        h = solve_ring_modes(self.tunnel, self.xi, self.omega, n).compliance(self.a)
+        w = np.where(n == 0, 0.5, 1.0) * _arc_factor(n, self.width, self.a) ** 2
+        return w[:, None, None, None] * self.pair(h, np.exp(1j * n[:, None, None] * self.phase[None]))
+
+    def tail(self, n_hi: int) -> CArray:
+        """Asymptotic sum over n > n_hi, shape (X, J, J) [m^2/N]."""
+        level = self.levels.index(n_hi)
+        shape = self.phase.shape
+        s1 = self.sums[level, 0][self.inverse].reshape(shape)
+        s2 = self.sums[level, 1][self.inverse].reshape(shape)
+        out: CArray = self.pair(self.big_c[:, None], s1[None])[0] + self.pair(self.big_d[:, None], s2[None])[0]
+        return out
+
+
+@functools.lru_cache(maxsize=64)
+def _tail_sums(deltas: tuple[float, ...], width: float, radius: float, levels: tuple[int, ...]) -> CArray:
+    """S_p(N, d) = sum_{n=N+1}^{2^16} s_n^2 e^{i n d} / n^p, p = 1, 2, for N in levels: shape (L, 2, len(deltas)).
+
+    Independent of frequency and wavenumber, so cached per (support angles, width, radius)."""
+    n = np.arange(1, 2**16 + 1, dtype=float)
+    w = _arc_factor(n, width, radius) ** 2
+    d = np.asarray(deltas, dtype=float)
+    out = np.empty((len(levels), 2, d.size), dtype=np.complex128)
+    for start in range(0, d.size, 16):
+        ph = np.exp(1j * n[:, None] * d[None, start : start + 16])
+        for p in (1, 2):
+            rev = np.cumsum(((w / n**p)[:, None] * ph)[::-1], axis=0)[::-1]  # rev[i] = sum over n >= i + 1
+            out[:, p - 1, start : start + 16] = rev[list(levels)]
+    out.setflags(write=False)
+    return out
+
+
+def _soil_terms(sol: RingModeSolution, r: float, theta: float, support_width: float, source: float) -> CArray:
+    """Ring-mode terms (n, X, 3) of the soil displacement (u_r, u_theta, u_x) [m^2/N] at (r, theta) for a unit
+    upward force on the inner surface at angle ``source`` (modes -n included)."""
+    a = sol.tunnel.inner_radius
+    n = sol.n
+    g_k = vertical_direction(source)
+    comp = sol.compliance(r)
+    pos = comp @ g_k  # (X, N, 3)
+    neg = (comp @ (g_k * REFLECT)) * REFLECT
+    s_n = _arc_factor(n, support_width, a) if support_width > 0 else np.ones_like(n)
+    fac = (s_n / (2.0 * np.pi * a))[None, :, None]
+    ph = np.exp(1j * n * (theta - source))[None, :, None]
+    both = np.where((n == 0)[None, :, None], pos, pos * ph + neg / ph)
+    return np.asarray(np.moveaxis(fac * both, 1, 0), dtype=np.complex128)
+
+
+def receiver_response_xi(
+    tunnel: Tunnel,
+    xi: npt.ArrayLike,
+    omega: float,
+    r: npt.ArrayLike,
+    theta: npt.ArrayLike,
+    *,
+    source_theta: float = 0.0,
+    support_width: float = 0.0,
+    rtol: float = 1e-4,
+    floor: float = 0.0,
+    n_max: int = 512,
+) -> tuple[CArray, int]:
+    """Soil displacement at receivers (r, theta) for a unit upward vertical force on the inner surface, per xi.
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials.
+    xi : array_like, shape (X,)
+        Axial wavenumbers of the transform in x [rad/m].
+    omega : float
+        Angular frequency of the force [rad/s].
+    r, theta : array_like, shape (R,)
+        Receivers in cylindrical coordinates about the tunnel axis: radius r >= b [m], angle from the downward
+        vertical [rad] (a receiver at horizontal offset y and height z above the axis has r = hypot(y, z),
+        theta = arctan2(y, -z)).
+    source_theta : float
+        Angle of the force from the invert [rad] (default 0: the invert; a track support at horizontal
+        distance y from the centre line is at arcsin(y / a)).
+    support_width : float
+        Width of the loaded arc on the invert [m]; 0 for a line force (the default).
+    rtol : float
+        Relative tolerance of the ring-mode sum [-] (N doubled from 8).
+    floor : float
+        Displacement magnitude [m^2/N] the tolerance is relative to when it exceeds the largest value on this
+        xi grid (so that a grid of tiny values, e.g. far in the evanescent range, is not over-resolved).
+    n_max : int
+        Largest N tried.
+
+    Returns
+    -------
+    (ndarray, int)
+        Displacement (u_r, u_theta, u_x) in the local basis at each receiver, shape (X, R, 3) [m^2/N]
+        (transform in x per unit force F(x) = delta(x) N), and the highest ring mode N used.
+    """
+    rr = np.atleast_1d(np.asarray(r, dtype=float))
+    tt = np.atleast_1d(np.asarray(theta, dtype=float))
+    if np.any(rr < tunnel.outer_radius * (1 - 1e-12)):
+        raise ValueError("receivers must be in the soil, r >= outer radius")
+
+    def terms(n: FArray) -> CArray:
+        sol = solve_ring_modes(tunnel, xi, omega, n)
+        per = [
+            _soil_terms(sol, float(ri), float(ti), support_width, source_theta)
+            for ri, ti in zip(rr, tt, strict=True)
+        ]
+        return np.stack(per, axis=2)  # (n, X, R, 3)
+
+    return _sum_ring_modes(terms, rtol, 8, n_max, floor)
+
+
+def xi_quadrature(tunnel: Tunnel, omega: float, distance: float, points_per_panel: int) -> tuple[FArray, FArray]:
+    """Nodes [rad/m] and weights [rad/m] for integrals over 0 <= xi < infinity (see the module docstring).
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials (soil wavenumbers set the break points).
+    omega : float
+        Angular frequency [rad/s].
+    distance : float
+        Shortest distance from the loaded surface to the evaluation radius [m]; beyond the S-wavenumber the
+        integrand decays like exp(-sqrt(xi^2 - k_s^2) distance), so the panels end at
+        xi_max = Re k_s + 30 / distance (a factor e^-30), with a break point at Re k_s + 4 / distance.
+    points_per_panel : int
+        Gauss-Legendre points per panel.
+    """
+    edges = _xi_edges(tunnel, omega, distance)
+    parts = [_panel_rule(lo, hi, points_per_panel) for lo, hi in zip(edges[:-1], edges[1:], strict=True)]
+    return np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts])
+
+
+def _xi_edges(tunnel: Tunnel, omega: float, distance: float) -> FArray:
+    """Panel break points [rad/m], see :func:`xi_quadrature`."""
+    kp, ks = tunnel.soil.wavenumbers(omega)
+    span = 1.0 / max(distance, 1e-6)
+    return np.array([0.0, kp.real, ks.real, ks.real + 4.0 * span, ks.real + 30.0 * span])
+
+
+def _panel_rule(lo: float, hi: float, m: int) -> tuple[FArray, FArray]:
+    """m-point Gauss-Legendre rule on [lo, hi] in s, mapped by xi = lo + (hi - lo)(1 - cos pi s)/2."""
+    s, w = np.polynomial.legendre.leggauss(m)
+    s, w = (s + 1.0) / 2.0, w / 2.0
+    nodes = lo + (hi - lo) * (1.0 - np.cos(np.pi * s)) / 2.0
+    weights = (hi - lo) * np.pi * np.sin(np.pi * s) / 2.0 * w
+    return nodes, weights
+
+
+def _integrate_xi(
+    fn: Callable[[FArray], tuple[CArray, int]],
+    tunnel: Tunnel,
+    omega: float,
+    distance: float,
+    rtol: float,
+    m_start: int,
+    m_max: int,
+) -> tuple[CArray, int, int]:
+    """Integral over xi >= 0 of fn(xi) (xi on axis 0). The points of each panel are doubled until its change
+    is below rtol times the magnitude of the whole integral (per output element), independently per panel."""
+    edges = _xi_edges(tunnel, omega, distance)
+    n_panels = edges.size - 1
+    m = [m_start] * n_panels
+    prev: list[CArray | None] = [None] * n_panels
+    cur: list[CArray] = []
+    todo = list(range(n_panels))
+    n_used = 0
+    while True:
+        rules = [_panel_rule(edges[p], edges[p + 1], m[p]) for p in todo]
+        vals, n_new = fn(np.concatenate([r[0] for r in rules]))
+        n_used = max(n_used, n_new)
+        start = 0
+        for p, (nodes, weights) in zip(todo, rules, strict=True):
+            value = np.tensordot(weights, vals[start : start + nodes.size], axes=(0, 0))
+            start += nodes.size
+            if len(cur) < n_panels:
+                cur.append(value)
+            else:
+                prev[p], cur[p] = cur[p], value
+        total = np.sum(np.stack(cur), axis=0)
+        still = []
+        for p in todo:
+            old = prev[p]
+            if old is None or (np.any(np.abs(cur[p] - old) > rtol * np.abs(total)) and m[p] < m_max):
+                m[p] *= 2
+                still.append(p)
+        if not still:
+            return np.asarray(total, dtype=np.complex128), int(sum(m)), n_used
+        todo = still
+
+
+@dataclass(frozen=True)
+class ReceiverResponse:
+    """Vertical soil response at receivers to a unit vertical point force on the invert (no track).
+
+    Attributes
+    ----------
+    displacement : ndarray, complex, shape (R,)
+        Vertical displacement at x = 0 (the force's cross-section) per unit force [m/N].
+    velocity : ndarray, complex, shape (R,)
+        Vertical velocity -i omega u_z at x = 0 per unit force [(m/s)/N].
+    line_velocity_squared : ndarray, shape (R,)
+        Integral over x of |v_z(x)/F|^2 [(m/s)^2 m / N^2] (Parseval: (1/pi) int_0^inf |v_z(xi)|^2 dxi).
+    lstm : ndarray, shape (R,)
+        Line-source transfer mobility sqrt(line_velocity_squared) [(m/s)/(N/m^0.5)] (issue 14, item 4).
+    ring_modes : int
+        Highest ring mode N used.
+    xi_points : int
+        Number of xi points of the converged quadrature.
+    """
+
+    displacement: CArray
+    velocity: CArray
+    line_velocity_squared: FArray
+    lstm: FArray
+    ring_modes: int
+    xi_points: int
+
+
+def receiver_response(
+    tunnel: Tunnel,
+    omega: float,
+    r: npt.ArrayLike,
+    theta: npt.ArrayLike,
+    *,
+    rtol: float = 1e-3,
+    m_max: int = 1024,
+) -> ReceiverResponse:
+    """Point response at x = 0 and line-source transfer mobility at receivers (issue 14, item 4).
+
+    u_z(x=0) = (1/2 pi) int u_z(xi) dxi = (1/pi) int_0^inf u_z(xi) dxi (u_z even in xi for a vertical force);
+    int |v_z(x)|^2 dx = (1/2 pi) int |v_z(xi)|^2 dxi (Parseval). ``r``, ``theta`` as in :func:`receiver_response_xi`
+    (a point force: zero width); ``rtol`` is the relative tolerance of the xi quadrature (doubling the Gauss points
+    per panel from 8 up to ``m_max``) and, divided by 10, of the ring-mode sum.
+
+    Returns
+    -------
+    ReceiverResponse
+        Per receiver, for a unit upward force [N] at the invert (x = 0, theta = 0).
+    """
+    rr = np.atleast_1d(np.asarray(r, dtype=float))
+    tt = np.atleast_1d(np.asarray(theta, dtype=float))
+    g = vertical_direction(tt)  # (R, 3)
+
+    scale = [0.0]  # largest |u| met so far: the ring-mode tolerance is relative to it
+
+    def fn(xi: FArray) -> tuple[CArray, int]:
+        u, n_used = receiver_response_xi(tunnel, xi, omega, rr, tt, rtol=rtol * 0.1, floor=scale[0])
+        scale[0] = max(scale[0], float(np.max(np.abs(u))))
+        uz = np.einsum("xra,ra->xr", u, g)
+        return np.concatenate([uz, np.abs(omega * uz) ** 2], axis=1).astype(np.complex128), n_used
+
+    dist = float(np.min(rr)) - tunnel.inner_radius
+    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, 8, m_max)
+    nr = rr.size
+    disp = val[:nr] / np.pi
+    line = val[nr:].real / np.pi
+    return ReceiverResponse(
+        displacement=disp,
+        velocity=-1j * omega * disp,
+        line_velocity_squared=line,
+        lstm=np.sqrt(line),
+        ring_modes=n_used,
+        xi_points=xi_points,
+    )
+
+
+def _flux_terms(sol: RingModeSolution, r: float, support_width: float) -> CArray:
+    """Ring-mode terms (n, X) of Re(-sigma_r . v*) r at radius r for a unit upward force at the invert."""
+    a, n = sol.tunnel.inner_radius, sol.n
+    state = sol.state(r) @ vertical_direction(0.0)  # (X, N, 6)
+    s_n = _arc_factor(n, support_width, a) if support_width > 0 else np.ones_like(n)
+    t_n = (s_n / (2.0 * np.pi * a))[None, :]
+    u = state[..., 0:3] * t_n[..., None]
+    sig = state[..., 3:6] * t_n[..., None]
+    v = -1j * sol.omega * u
+    dens = -np.sum(sig * np.conj(v), axis=-1).real * r  # (X, N)
+    weight = np.where(n == 0, 1.0, 2.0)[None, :]  # modes -n and n carry equal power
+    return np.asarray(np.moveaxis(weight * dens, 1, 0), dtype=np.complex128)
+
+
+def power_into_soil(
+    tunnel: Tunnel,
+    omega: float,
+    *,
+    radius: float | None = None,
+    support_width: float = 0.0,
+    rtol: float = 1e-3,
+    m_start: int = 16,
+    m_max: int = 1024,
+) -> tuple[float, int, int]:
+    """Mean power flowing into the soil per unit squared force amplitude [W/N^2] (Hussein & Hunt [2]).
+
+    P = (1/2) Re int int (-sigma_r . v*) r dtheta dx over the cylinder at ``radius`` (default: the lining/soil
+    interface r = b), for a unit upward vertical point force (amplitude 1 N, time e^{-i omega t}) at the invert
+    (x = 0, theta = 0). By Parseval in x and orthogonality in theta,
+    P = r int_0^inf sum_{n=-N}^{N} Re(-sigma_n . v_n*) dxi.
+
+    Parameters
+    ----------
+    tunnel : Tunnel
+        Geometry and materials.
+    omega : float
+        Angular frequency [rad/s].
+    radius : float, optional
+        Radius of the control cylinder [m], >= a (default b).
+    support_width : float
+        Width of the loaded arc [m] (0: line force; the flux through r > a is finite).
+    rtol : float
+        Relative tolerance of the xi quadrature and of the ring-mode sum [-].
+    m_start, m_max : int
+        Gauss points per panel: first and largest.
+
+    Returns
+    -------
+    (float, int, int)
+        Power per unit squared force [W/N^2], xi points used, highest ring mode N used.
+    """
+    rad = tunnel.outer_radius if radius is None else float(radius)
+
+    scale = [0.0]  # largest flux density met so far: the ring-mode tolerance is relative to it
+
+    def fn(xi: FArray) -> tuple[CArray, int]:
+        def terms(n: FArray) -> CArray:
+            return _flux_terms(solve_ring_modes(tunnel, xi, omega, n), rad, support_width)
+
+        total, n_used = _sum_ring_modes(terms, rtol * 0.1, 8, 512, scale[0])
+        scale[0] = max(scale[0], float(np.max(np.abs(total))))
+        return total, n_used
+
+    dist = max(rad - tunnel.inner_radius, 1e-3 * tunnel.inner_radius)
+    val, xi_points, n_used = _integrate_xi(fn, tunnel, omega, dist, rtol, m_start, m_max)
+    return float(val.real), xi_points, n_used
