@@ -1,8 +1,8 @@
 """Comparison results -> HTML + PDF + data, written atomically (like a design report).
 
-Reuses :mod:`reportgen.report.render` unchanged (``_env``, ``_font_css``,
-``render_pdf``, ``atomic_directory``, ``results_json``, ``report_date``,
-``TEMPLATE_DIR``); only the template and the section list are the comparison's own.
+Written by the one report pipeline (:mod:`reportgen.report.pipeline`); only the
+template, the section list, the summary tables and the copies of the designs are
+the comparison's own.
 
 Output::
 
@@ -18,8 +18,8 @@ from pathlib import Path
 from typing import Any
 
 from reportgen.comparison import figures as cfig
-from reportgen.report import render as base
-from reportgen.report.figures import _fmt, _csv_name
+from reportgen.report import pipeline, view
+from reportgen.report.formatting import csv_table
 
 SECTIONS = [
     ("summary", "Conclusion and ranking"),
@@ -72,18 +72,10 @@ def summary_rows(r: dict) -> list[dict[str, Any]]:
     return out
 
 
-def _csv(header: list[str], rows: list[list]) -> str:
-    def cell(v):
-        if isinstance(v, str):
-            return _csv_name(v)
-        return _fmt(v)
-    return "\n".join([",".join(_csv_name(h) for h in header)] + [",".join(cell(v) for v in row) for row in rows]) + "\n"
-
-
 def summary_csv(r: dict) -> str:
     rows = summary_rows(r)
     header = ["quantity", "unit"] + [d["name"] for d in r["designs"]]
-    return _csv(header, [[row["key"], row["unit"]] + list(row["values"]) for row in rows])
+    return csv_table(header, [[row["key"], row["unit"]] + list(row["values"]) for row in rows])
 
 
 def insertion_loss_csv(r: dict) -> str:
@@ -96,39 +88,27 @@ def insertion_loss_csv(r: dict) -> str:
             if row["exact_db"] is not None:
                 rows.append([tag, row["name"], "exact"] + list(row["exact_db"]) + [row["exact_10_175_db"]])
                 rows.append([tag, row["name"], "sdof_minus_exact"] + list(row["sdof_minus_exact_db"]) + [row["sdof_minus_exact_10_175_db"]])
-    return _csv(header, rows)
+    return csv_table(header, rows)
+
+
+def comparison_view(cmp, r: dict) -> dict[str, Any]:
+    """The comparison report's view (reportgen.report.view)."""
+    return {"head": view.head(cmp, kind="comparison", title_suffix="floating-track comparison report",
+                              kicker="comparison report")}
 
 
 def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
-    env = base._env()
-    css = (base.TEMPLATE_DIR / "report.css").read_text(encoding="utf-8")
-    if for_pdf:
-        css = base._font_css() + "\n" + css + "\n" + (base.TEMPLATE_DIR / "print.css").read_text(encoding="utf-8")
-        css = css.replace("__PAPER__", "A4" if cmp.report.paper == "A4" else "letter")
-    css += "\n" + (base.TEMPLATE_DIR / "comparison" / "comparison.css").read_text(encoding="utf-8")
-    return env.get_template("comparison/report.html.j2").render(
-        sc=cmp, r=r, figures={f.id: f for f in figs}, figure_list=figs, sections=sections(),
-        rows=summary_rows(r), css=css, for_pdf=for_pdf, date=base.report_date(cmp), scenario_text=scenario_text,
+    css = pipeline.stylesheet(cmp.report.paper, for_pdf=for_pdf, extra=["comparison/comparison.css"])
+    return pipeline.template_env().get_template("comparison/report.html.j2").render(
+        sc=cmp, r=r, v=comparison_view(cmp, r), figures={f.id: f for f in figs}, figure_list=figs, sections=sections(),
+        rows=summary_rows(r), css=css, for_pdf=for_pdf, date=pipeline.report_date(cmp), scenario_text=scenario_text,
     )
 
 
 def render_comparison(cmp, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
     """Render every output of the comparison into ``out`` atomically. Returns a summary."""
     figs = cfig.build_all(results)
-    html = render_html(cmp, results, figs, scenario_text, for_pdf=False)
-    pdf = base.render_pdf(render_html(cmp, results, figs, scenario_text, for_pdf=True))
-    with base.atomic_directory(out) as tmp:
-        for sub in ("figures", "data", "designs"):
-            (tmp / sub).mkdir()
-        for f in figs:
-            (tmp / "figures" / f"{f.id}.svg").write_text(f.svg, encoding="utf-8", newline="\n")
-            (tmp / "data" / f"{f.id}.csv").write_text(f.csv(), encoding="utf-8", newline="\n")
-        (tmp / "data" / "summary.csv").write_text(summary_csv(results), encoding="utf-8", newline="\n")
-        (tmp / "data" / "insertion_loss.csv").write_text(insertion_loss_csv(results), encoding="utf-8", newline="\n")
-        for d in cmp.loaded:
-            (tmp / "designs" / f"{d.scenario.name}.yaml").write_bytes(d.text.encode("utf-8"))
-        (tmp / "report.html").write_text(html, encoding="utf-8", newline="\n")
-        (tmp / "report.pdf").write_bytes(pdf)
-        (tmp / "results.json").write_text(base.results_json(results), encoding="utf-8", newline="\n")
-        (tmp / "scenario.yaml").write_bytes(scenario_text.encode("utf-8"))
-    return {"out": str(out), "figures": len(figs)}
+    data = {"summary.csv": summary_csv(results), "insertion_loss.csv": insertion_loss_csv(results)}
+    copies = {f"designs/{d.scenario.name}.yaml": d.text for d in cmp.loaded}
+    return pipeline.publish(out, render_html=lambda for_pdf: render_html(cmp, results, figs, scenario_text, for_pdf=for_pdf),
+                            figures=figs, results=results, scenario_text=scenario_text, data=data, copies=copies)

@@ -23,6 +23,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from reportgen.report.formatting import csv_name, csv_number  # noqa: E402
+
 _RC = {
     "font.family": "DejaVu Sans",
     "font.size": 9.0,
@@ -65,23 +67,10 @@ class Figure:
     def csv(self) -> str:
         """CSV text: one column per series, rows padded with empty cells."""
         n = max(len(c.values) for c in self.columns)
-        lines = [",".join(_csv_name(c.name) for c in self.columns)]
+        lines = [",".join(csv_name(c.name) for c in self.columns)]
         for i in range(n):
-            lines.append(",".join(_fmt(c.values[i]) if i < len(c.values) else "" for c in self.columns))
+            lines.append(",".join(csv_number(c.values[i]) if i < len(c.values) else "" for c in self.columns))
         return "\n".join(lines) + "\n"
-
-
-def _csv_name(name: str) -> str:
-    return '"' + name.replace('"', '""') + '"' if ("," in name or '"' in name) else name
-
-
-def _fmt(x) -> str:
-    if x is None:
-        return ""
-    x = float(x)
-    if not np.isfinite(x):
-        return "nan" if np.isnan(x) else ("inf" if x > 0 else "-inf")
-    return repr(x)
 
 
 _ID_RE = re.compile(r'\bid="([^"]+)"')

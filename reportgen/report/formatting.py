@@ -58,3 +58,33 @@ def qty(text, sig: int = 4) -> str:
     except ValueError:
         return str(text)
     return (num(value, sig) + (" " + tail if tail else "")).strip()
+
+
+def csv_name(name: str) -> str:
+    """A CSV header or text cell, quoted only when it holds a comma or a quote.
+
+    >>> print(csv_name("f_hz"), csv_name("a,b"))
+    f_hz "a,b"
+    """
+    return '"' + name.replace('"', '""') + '"' if ("," in name or '"' in name) else name
+
+
+def csv_number(x) -> str:
+    """A CSV number cell: full precision (``repr``), '' for None, 'nan'/'inf'/'-inf'.
+
+    >>> csv_number(0.1), csv_number(None), csv_number(float("-inf"))
+    ('0.1', '', '-inf')
+    """
+    if x is None:
+        return ""
+    x = float(x)
+    if not math.isfinite(x):
+        return "nan" if math.isnan(x) else ("inf" if x > 0 else "-inf")
+    return repr(x)
+
+
+def csv_table(header: list[str], rows: list[list]) -> str:
+    """CSV text of a table: text cells through :func:`csv_name`, numbers through :func:`csv_number`."""
+    def cell(v) -> str:
+        return csv_name(v) if isinstance(v, str) else csv_number(v)
+    return "\n".join([",".join(csv_name(h) for h in header)] + [",".join(cell(v) for v in row) for row in rows]) + "\n"

@@ -6,8 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from reportgen.report.render import (TEMPLATE_DIR, _env, _font_css, atomic_directory, render_pdf, report_date,
-                                     results_json)
+from reportgen.report import pipeline, view
 from reportgen.sweep import figures as sfig
 from reportgen.sweep.figures import short
 
@@ -32,15 +31,15 @@ def _unit(u: str) -> str:
     return "" if u == "1" else u
 
 
+def sweep_view(sc, r: dict) -> dict[str, Any]:
+    """The sweep report's view (reportgen.report.view)."""
+    return {"head": view.head(sc, kind="sweep", title_suffix="floating-track design sweep", kicker="design sweep",
+                              people=False)}
+
+
 def render_html(sc, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
-    env = _env()
-    env.filters["short"] = short
-    env.filters["unit"] = _unit
-    css = (TEMPLATE_DIR / "report.css").read_text(encoding="utf-8")
-    if for_pdf:
-        css = _font_css() + "\n" + css + "\n" + (TEMPLATE_DIR / "print.css").read_text(encoding="utf-8")
-        css = css.replace("__PAPER__", "A4" if sc.report.paper == "A4" else "letter")
-    css += "\n" + (TEMPLATE_DIR / "sweep" / "sweep.css").read_text(encoding="utf-8")
+    env = pipeline.template_env({"short": short, "unit": _unit})
+    css = pipeline.stylesheet(sc.report.paper, for_pdf=for_pdf, extra=["sweep/sweep.css"])
     best_grid = None
     if "grid" in r:
         m = r["metrics"][0]
@@ -49,24 +48,13 @@ def render_html(sc, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -
         if ok:
             best_grid = min(ok, key=lambda s: (sign * s["metrics"][m], s["index"]))
     return env.get_template("sweep/report.html.j2").render(
-        sc=sc, r=r, figures={f.id: f for f in figs}, figure_list=figs, sections=sections_for(r), css=css,
-        for_pdf=for_pdf, date=report_date(sc), scenario_text=scenario_text, best_grid=best_grid)
+        sc=sc, r=r, v=sweep_view(sc, r), figures={f.id: f for f in figs}, figure_list=figs, sections=sections_for(r), css=css,
+        for_pdf=for_pdf, date=pipeline.report_date(sc), scenario_text=scenario_text, best_grid=best_grid)
 
 
 def render_sweep(sc, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
+    """Render every output of the sweep into ``out`` atomically (base.yaml: the base design as read)."""
     figs = sfig.build_all(results)
-    html = render_html(sc, results, figs, scenario_text, for_pdf=False)
-    pdf = render_pdf(render_html(sc, results, figs, scenario_text, for_pdf=True))
-    plan = sc._plan
-    with atomic_directory(Path(out)) as tmp:
-        (tmp / "figures").mkdir()
-        (tmp / "data").mkdir()
-        for f in figs:
-            (tmp / "figures" / f"{f.id}.svg").write_text(f.svg, encoding="utf-8", newline="\n")
-            (tmp / "data" / f"{f.id}.csv").write_text(f.csv(), encoding="utf-8", newline="\n")
-        (tmp / "report.html").write_text(html, encoding="utf-8", newline="\n")
-        (tmp / "report.pdf").write_bytes(pdf)
-        (tmp / "results.json").write_text(results_json(results), encoding="utf-8", newline="\n")
-        (tmp / "scenario.yaml").write_bytes(scenario_text.encode("utf-8"))
-        (tmp / "base.yaml").write_bytes(plan.base_text.encode("utf-8"))
-    return {"out": str(out), "figures": len(figs)}
+    return pipeline.publish(out, render_html=lambda for_pdf: render_html(sc, results, figs, scenario_text, for_pdf=for_pdf),
+                            figures=figs, results=results, scenario_text=scenario_text,
+                            copies={"base.yaml": sc._plan.base_text})
