@@ -100,7 +100,7 @@ def comparison_view(cmp, r: dict) -> dict[str, Any]:
 def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
     css = pipeline.stylesheet(cmp.report.paper, for_pdf=for_pdf, extra=["comparison/comparison.css"])
     return pipeline.template_env().get_template("comparison/report.html.j2").render(
-        sc=cmp, r=r, v=comparison_view(cmp, r), figures={f.id: f for f in figs}, figure_list=figs, sections=sections(),
+        r=r, v=comparison_view(cmp, r), figures={f.id: f for f in figs}, figure_list=figs, sections=sections(),
         rows=summary_rows(r), css=css, for_pdf=for_pdf, date=pipeline.report_date(cmp), scenario_text=scenario_text,
     )
 

@@ -332,7 +332,7 @@ def slab_rail_dispersion(results: dict) -> Figure | None:
     k = d["kx_per_m"]
 
     def draw(f, ax):
-        for c, ls in zip(d["rail_family_hz"], (":", "-", "--")):
+        for c, ls in zip(d["rail_family_hz"], (":", "-", "--"), strict=False):
             ax.plot(k, c["hz"], ls, color=DESIGN_COLOR if c["factor"] == 1.0 else "0.35",
                     label=f"K_r × {c['factor']:g}" + (" (design)" if c["factor"] == 1.0 else ""))
         ax.set_xlabel("Wavenumber $k_x$ [rad/m]")
@@ -412,7 +412,7 @@ def slab_mode_shapes(results: dict) -> Figure | None:
     y = ms["y_over_l"]
 
     def draw(f, axes):
-        for ax, key, n in zip(axes, ("psi2", "psi3"), (2, 3)):
+        for ax, key, n in zip(axes, ("psi2", "psi3"), (2, 3), strict=True):
             cmap = plt.get_cmap("viridis")
             curves = ms[key]["curves"]
             for i, c in enumerate(curves):
@@ -442,7 +442,7 @@ def slab_rail_impedance(results: dict) -> Figure | None:
         ax.semilogx(x, s["rail_impedance_exact_db"], color=DESIGN_COLOR, lw=1.8, label="exact, all modes")
         ax.semilogx(x, s["rail_impedance_eq_2_18_db"], "--", color="#1f618d", label="eq. 2.18 (first mode, repaired)")
         ax.semilogx(x, s["rail_impedance_eq_2_18_as_printed_db"], ":", color="0.4", label="eq. 2.18 as printed")
-        rig = [20 * np.log10(1.0 / (2 * np.pi * fx * r)) for fx, r in zip(x, s["rail_receptance_rigid_base_m_per_n"])]
+        rig = [20 * np.log10(1.0 / (2 * np.pi * fx * r)) for fx, r in zip(x, s["rail_receptance_rigid_base_m_per_n"], strict=True)]
         ax.semilogx(x, rig, "-", color="0.6", lw=0.8, label="rail on rigid base")
         ax.set_xlabel("Frequency [Hz]")
         ax.set_ylabel("$|z_r|^2$ [dB re 1 (N s/m)$^2$]")
@@ -528,7 +528,7 @@ def slab_exact_vs_1975(results: dict) -> Figure | None:
         ax.semilogx(x, s["integrated_force_nonresonant_1975_db"], "--", color="k", lw=1.0, label="eq. 2.39 non-resonant (dimension repaired)")
         ax.semilogx(x, s["integrated_force_nonresonant_as_printed_1975_db"], ":", color="0.45", lw=1.0, label="eq. 2.39 as printed (× L²)")
         valid = s["nonresonant_valid"]
-        xs = [xx for xx, v in zip(x, valid) if v]
+        xs = [xx for xx, v in zip(x, valid, strict=True) if v]
         if xs:
             ax.axvspan(min(xs), max(xs), color="#f5b041", alpha=0.3, lw=0, label="eq. 2.37 validity")
         ymax = max(s["integrated_force_exact_db"]) + 10

@@ -28,7 +28,6 @@ from reportgen.report.pipeline import (
 __all__ = ["TEMPLATE_DIR", "OutputError", "atomic_directory", "atomic_write_text", "render_html", "render_pdf",
            "render_report", "report_date", "results_json", "sections_for"]
 
-
 def sections_for(results: dict) -> list[dict[str, str]]:
     """Report sections in order (id, title, template) for the models present."""
     s = [
@@ -55,17 +54,31 @@ def sections_for(results: dict) -> list[dict[str, str]]:
         sec["number"] = str(i)
     return s
 
-
 def design_view(sc, results: dict) -> dict[str, Any]:
     """The design report's view (reportgen.report.view)."""
-    return {"head": view.head(sc, kind="design", title_suffix="floating-track design report", kicker="design report")}
-
+    v: dict[str, Any] = {"head": view.head(sc, kind="design", title_suffix="floating-track design report",
+                                          kicker="design report")}
+    v["summary"] = view.summary_view(results)
+    models = results["models"]
+    if "sdof" in models:
+        v["sdof"] = view.sdof_view(results)
+    if "floating_slab" in models:
+        v["slab"] = view.slab_view(sc, results)
+    if "floating_ties" in models:
+        v["ties"] = view.ties_view(results)
+    if results.get("excitation"):
+        v["excitation"] = view.excitation_view(results)
+    if results.get("static"):
+        v["static"] = view.static_view(results)
+    if "field" in models:
+        v["field"] = view.field_view(results)
+    return v
 
 def render_html(sc, results: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
     """The report as HTML. ``for_pdf`` adds the paged-media stylesheet and fonts."""
     tmpl = template_env().get_template("report.html.j2")
     return tmpl.render(
-        sc=sc,
+
         v=design_view(sc, results),
         r=results,
         figures={f.id: f for f in figs},
@@ -76,7 +89,6 @@ def render_html(sc, results: dict, figs: list, scenario_text: str, *, for_pdf: b
         date=report_date(sc),
         scenario_text=scenario_text,
     )
-
 
 def render_report(sc, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
     """Render every output of a report into ``out`` atomically. Returns a summary."""

@@ -48,7 +48,7 @@ def render_html(sc, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -
         if ok:
             best_grid = min(ok, key=lambda s: (sign * s["metrics"][m], s["index"]))
     return env.get_template("sweep/report.html.j2").render(
-        sc=sc, r=r, v=sweep_view(sc, r), figures={f.id: f for f in figs}, figure_list=figs, sections=sections_for(r), css=css,
+        r=r, v=sweep_view(sc, r), figures={f.id: f for f in figs}, figure_list=figs, sections=sections_for(r), css=css,
         for_pdf=for_pdf, date=pipeline.report_date(sc), scenario_text=scenario_text, best_grid=best_grid)
 
 
