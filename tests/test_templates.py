@@ -1,0 +1,161 @@
+"""Templates only present (issue 11, item 3): the rule, checked on every template, and a
+render of every design-report template with its view.
+
+THE RULE. Inside every Jinja tag of templates/ -- expressions ``{{ }}`` and statements
+``{% %}`` -- once string literals are removed:
+
+1. no arithmetic: ``+ - * / // % **`` (string concatenation ``~`` is presentation);
+2. no order comparison ``< > <= >=`` (a threshold or a window is a decision the view makes);
+3. no computing or looking-up filter, test or method: ``selectattr rejectattr select reject
+   sum min max round abs int float default first last list sort unique batch slice dictsort
+   groupby length``, ``range(``, ``.index(``, ``.startswith(``, ``.values(``, slices ``[a:b]``;
+4. no access to the scenario model (``sc``): templates read the results ``r`` and the view ``v``.
+
+Allowed: attribute and constant-subscript access, ``is none`` / ``is defined`` tests, truth tests,
+``==`` / ``!=`` / ``in`` against a string literal (dispatch on a section id or a unit), loops over
+view rows, ``.items()``, and the formatting filters (num, db, hz, sci, qty, passfail, short, unit,
+b64, safe, join, map of a formatting filter, replace, capitalize).
+
+The one arithmetic allowed is the table-number counter of macros.html.j2 (``ns.table + 1``).
+Equality with a string literal and key presence (``"grid" in r``) are allowed because they choose
+what to show, not a number to show.
+"""
+
+from __future__ import annotations
+
+import pickle
+import re
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+TEMPLATES = ROOT / "templates"
+
+TAG = re.compile(r"\{\{(.*?)\}\}|\{%-?(.*?)-?%\}", re.S)
+STRING = re.compile(r'"(?:[^"\\]|\\.)*"|\'(?:[^\'\\]|\\.)*\'')
+RULES = {
+    "arithmetic": re.compile(r"[-+*/%]"),
+    "order comparison": re.compile(r"<=|>=|<|>"),
+    "computing filter, test or method": re.compile(
+        r"\|\s*(selectattr|rejectattr|select|reject|sum|min|max|round|abs|int|float|default|first|last|list|sort|"
+        r"unique|batch|slice|dictsort|groupby|length)\b|\brange\(|\.index\(|\.startswith\(|\.values\(|\[[^\]]*:[^\]]*\]"),
+    "scenario model": re.compile(r"\bsc\b"),
+}
+
+#: The one arithmetic allowed: the table-number counter of macros.html.j2 (numbering, like loop.index).
+TABLE_COUNTER = "set ns.table = ns.table + 1"
+
+#: Templates not yet converted to the view, with the reason; the test below fails when one of them
+#: becomes clean (remove it here then) so that this list cannot go stale.
+NOT_YET = {
+    "comparison/report.html.j2": "ranking joined to designs with selectattr, sha256[:16], colspan = length + 1",
+    "sweep/report.html.j2": "metric unit conversions (× 1000 mm, 100 × %), Δ columns of the sensitivities, best grid"
+                            " lookups inside the template",
+}
+
+
+def violations(text: str) -> list[tuple[str, str]]:
+    """(rule, tag) for every tag of a template's text that breaks the rule."""
+    found = []
+    for m in TAG.finditer(text):
+        body = m.group(1) if m.group(1) is not None else m.group(2)
+        code = STRING.sub('""', body).replace(TABLE_COUNTER, "")
+        for rule, rx in RULES.items():
+            if rx.search(code):
+                found.append((rule, m.group(0)))
+    return found
+
+
+def test_rule_detects_what_it_forbids():
+    # each forbidden form of the examples of issue 11, and the allowed forms beside them
+    assert violations("{{ (d.k * 0.3048**4) | num(3) }}")
+    assert violations("{% if (b / f.resonance_hz) > 0.94 %}")
+    assert violations('{{ x[(n | list).index(16.0)] | db if 16.0 in n else "–" }}')
+    assert violations("{{ (a - b) | db }}")
+    assert violations("{{ sc.track.slab.poisson_ratio | num }}")
+    assert violations("{{ checks | rejectattr('passed') | list | length }}")
+    assert not violations('{{ o.delta_db | db }} {{ "2–4" }} {% if s.id == "summary" %}{%- if x is none -%}')
+    assert not violations('{{ v.field.readings | map("num", 3) | join(" – ") }} {{ "a" ~ b }}')
+    assert not violations("{% for k, x in r.software.versions.items() %}{{ row.ratio[1] | num(2) }}")
+
+
+def _templates() -> list[str]:
+    return sorted(str(p.relative_to(TEMPLATES)) for p in TEMPLATES.rglob("*.j2"))
+
+
+@pytest.mark.parametrize("name", _templates())
+def test_templates_only_present(name):
+    bad = violations((TEMPLATES / name).read_text(encoding="utf-8"))
+    if name in NOT_YET:
+        assert bad, f"{name} now follows the rule: remove it from NOT_YET"
+    else:
+        assert not bad, f"{name}: " + "; ".join(f"{rule}: {tag}" for rule, tag in bad[:5])
+
+
+# --------------------------------------------------------------------------- render with a view
+
+FAST = ["manning1975_sdof", "nyc_parsons_1975", "manning1975_ties", "manning1975_case1"]
+
+
+@pytest.fixture(scope="module")
+def rendered():
+    """HTML of design reports covering every section template, rendered from a view, and the
+    names of the templates the renders loaded."""
+    from reportgen import kinds
+    from reportgen import scenario as scn
+    from reportgen.report import figures as figmod
+    from reportgen.report import render
+
+    loaded: set[str] = set()
+    env_factory = render.template_env
+
+    def recording_env(*a, **k):
+        env = env_factory(*a, **k)
+        get = env.get_template
+
+        def get_template(name, *ga, **gk):
+            loaded.add(str(name))
+            return get(name, *ga, **gk)
+        env.get_template = get_template  # type: ignore[method-assign]
+        return env
+
+    html = {}
+    render.template_env = recording_env
+    try:
+        for name in FAST:
+            sc, text = scn.load(ROOT / "scenarios" / f"{name}.yaml")
+            results = kinds.KINDS[sc.kind].compute(sc, text)
+            figs = figmod.build_all(results)
+            html[name] = render.render_html(sc, results, figs, text, for_pdf=False)
+            pickle.dumps(render.design_view(sc, results))  # the view is plain data
+    finally:
+        render.template_env = env_factory
+    return html, loaded
+
+
+def test_every_design_template_renders_from_a_view(rendered):
+    html, loaded = rendered
+    # extends, include and import load through the environment's get_template too
+    design = {n for n in _templates() if n.startswith("sections/")} | {"report.html.j2", "base.html.j2",
+                                                                       "macros.html.j2"}
+    assert design <= loaded, sorted(design - loaded)
+    for name, text in html.items():
+        assert text.startswith("<!DOCTYPE html>") and text.endswith("</html>\n"), name
+        assert "Undefined" not in text
+
+
+def test_view_values_from_independent_numbers(rendered):
+    html, _ = rendered
+    # Appendix A: kappa1 of the 1975 example; 1 ft = 0.3048 m exactly, so m⁻⁴ × 0.3048⁴ = ft⁻⁴.
+    from reportgen.report import view
+
+    d = {"kappa1_per_m4": 1.0 / 0.3048**4, "kappa2_per_m4": 0.0, "cross_mode_cutoffs_hz": [1.0, 2.0, 3.0],
+         "cross_mode_cutoffs_1975_hz": [1.5, 3.5], "psi_y0_at_kx0": [1, 1]}
+    rows = view._cross_mode_rows(d)
+    # exact mode 1 <-> 1975 n=1; mode 2 (rocking) has none; mode 3 <-> n=2 (hand count of eq. 2.6's modes)
+    assert [(x["mode"], x["n"], x["formula_hz"]) for x in rows] == [(1, 1, 1.5), (2, None, None), (3, 2, 3.5)]
+    assert view.FOOT_M**4 * d["kappa1_per_m4"] == pytest.approx(1.0)
+    # 16 Hz band against a 16.1 Hz resonance: ratio 0.994 is inside the ±6 % window, 12.5 Hz (0.78) is not
+    lo, hi = view.RESONANCE_BAND_WINDOW
+    assert lo < 16.0 / 16.1 < hi and not lo < 12.5 / 16.1 < hi
