@@ -23,10 +23,10 @@ def _style(i: int) -> dict:
 
 
 def _two_panels(fig_id: str, draw, figsize=(6.4, 3.6)) -> str:
-    with plt.rc_context({**figmod._RC, "svg.hashsalt": fig_id}):
+    with figmod.figure_style(fig_id):
         f, axes = plt.subplots(1, 2, figsize=figsize, layout="constrained", sharey=True)
         draw(f, axes)
-        return figmod._to_svg(f, fig_id)
+        return figmod.to_svg(f, fig_id)
 
 
 def _slug(name: str) -> str:
@@ -101,7 +101,7 @@ def per_mode_overlay(r: dict) -> Figure | None:
 
     def draw(f, axes):
         lows = []
-        for ax, role in zip(axes, roles):
+        for ax, role in zip(axes, roles, strict=False):
             for i, d in ds:
                 for m in d["spectra"]["per_mode_db"]:
                     if m["role"] == role:
@@ -135,7 +135,7 @@ def insertion_loss_figure(r: dict) -> Figure:
                           "with the same mass per area, support stiffness and damping coincide (the last one drawn is visible)."))
 
     def draw(f, axes):
-        for ax, rows in zip(axes, (il["re_rigid"], il["re_reference"])):
+        for ax, rows in zip(axes, (il["re_rigid"], il["re_reference"]), strict=False):
             for row in rows:
                 st = _style(idx[row["name"]])
                 c = st["color"]

@@ -15,6 +15,7 @@ from __future__ import annotations
 import io
 import re
 from dataclasses import dataclass, field
+from typing import Any
 
 import matplotlib
 
@@ -25,7 +26,8 @@ import numpy as np  # noqa: E402
 
 from reportgen.report.formatting import csv_name, csv_number  # noqa: E402
 
-_RC = {
+#: matplotlib settings of every figure (fixed font, text as paths, no simplification).
+RC: dict[str, Any] = {
     "font.family": "DejaVu Sans",
     "font.size": 9.0,
     "svg.fonttype": "path",
@@ -84,7 +86,7 @@ def _prefix_ids(svg: str, prefix: str) -> str:
     return _URL_RE.sub(lambda m: f"url(#{prefix}-{m.group(1)})", svg)
 
 
-def _to_svg(fig, fig_id: str) -> str:
+def to_svg(fig, fig_id: str) -> str:
     buf = io.StringIO()
     fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None, "Format": None, "Type": None})
     plt.close(fig)
@@ -97,12 +99,18 @@ def _to_svg(fig, fig_id: str) -> str:
     return text
 
 
+def figure_style(fig_id: str) -> Any:
+    """The rc context of one figure: :data:`RC` with ``svg.hashsalt`` = the figure id (stable SVG ids)."""
+    style: dict[Any, Any] = {**RC, "svg.hashsalt": fig_id}
+    return plt.rc_context(style)
+
+
 def render(fig_id: str, draw) -> str:
     """Run ``draw(fig, ax)`` inside the project's rc context and return SVG text."""
-    with plt.rc_context({**_RC, "svg.hashsalt": fig_id}):
-        fig, ax = plt.subplots(figsize=_RC["figure.figsize"], layout="constrained")
+    with figure_style(fig_id):
+        fig, ax = plt.subplots(figsize=RC["figure.figsize"], layout="constrained")
         draw(fig, ax)
-        return _to_svg(fig, fig_id)
+        return to_svg(fig, fig_id)
 
 
 # --------------------------------------------------------------------------- SDOF
@@ -317,10 +325,10 @@ def _simple(fig_id, title, caption, draw, columns, figsize=None) -> Figure:
     if figsize is None:
         fig.svg = render(fig_id, draw)
     else:
-        with plt.rc_context({**_RC, "svg.hashsalt": fig_id}):
+        with figure_style(fig_id):
             f, axes = plt.subplots(1, 2, figsize=figsize, layout="constrained")
             draw(f, axes)
-            fig.svg = _to_svg(f, fig_id)
+            fig.svg = to_svg(f, fig_id)
     fig.columns = columns
     return fig
 

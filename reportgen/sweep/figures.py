@@ -185,9 +185,9 @@ def tornado(r: dict, m: str, fig_id: str) -> Figure | None:
 
     def csv() -> str:  # the quantity's path first (text), then the numbers
         head, *body = plain().splitlines()
-        return "\n".join(["path," + head] + [f"{p},{line}" for p, line in zip(paths, body)]) + "\n"
+        return "\n".join(["path," + head] + [f"{p},{line}" for p, line in zip(paths, body, strict=False)]) + "\n"
 
-    fig.csv = csv
+    fig.csv = csv  # type: ignore[method-assign]
     return fig
 
 
@@ -262,8 +262,8 @@ def optimiser_path(r: dict, fig_id: str) -> Figure | None:
         n = [e["evaluation"] for e in h]
         v = [np.nan if e["metric"] is None else e["metric"] for e in h]
         feas = [e["feasible"] for e in h]
-        ax.scatter([a for a, ok in zip(n, feas) if ok], [b for b, ok in zip(v, feas) if ok], s=12, color=BAND_COLOR, label="feasible")
-        ax.scatter([a for a, ok in zip(n, feas) if not ok], [b for b, ok in zip(v, feas) if not ok], s=12, facecolor="white",
+        ax.scatter([a for a, ok in zip(n, feas, strict=False) if ok], [b for b, ok in zip(v, feas, strict=False) if ok], s=12, color=BAND_COLOR, label="feasible")
+        ax.scatter([a for a, ok in zip(n, feas, strict=False) if not ok], [b for b, ok in zip(v, feas, strict=False) if not ok], s=12, facecolor="white",
                    edgecolor="0.4", label="a check failed")
         best, cur = [], None
         sign = 1 if opt["goal"] == "minimise" else -1
@@ -306,7 +306,7 @@ def build_all(r: dict) -> list[Figure]:
                              "Insertion loss [dB]"))
     figs.append(mc_histogram(r, primary, "mc-histogram"))
     figs.append(optimiser_path(r, "optimiser-path"))
-    figs = [f for f in figs if f is not None]
-    for i, f in enumerate(figs, start=1):
+    shown = [f for f in figs if f is not None]
+    for i, f in enumerate(shown, start=1):
         f.number = i
-    return figs
+    return shown
