@@ -49,7 +49,6 @@ TABLE_COUNTER = "set ns.table = ns.table + 1"
 #: Templates not yet converted to the view, with the reason; the test below fails when one of them
 #: becomes clean (remove it here then) so that this list cannot go stale.
 NOT_YET = {
-    "comparison/report.html.j2": "ranking joined to designs with selectattr, sha256[:16], colspan = length + 1",
     "sweep/report.html.j2": "metric unit conversions (× 1000 mm, 100 × %), Δ columns of the sensitivities, best grid"
                             " lookups inside the template",
 }

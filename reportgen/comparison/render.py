@@ -93,8 +93,12 @@ def insertion_loss_csv(r: dict) -> str:
 
 def comparison_view(cmp, r: dict) -> dict[str, Any]:
     """The comparison report's view (reportgen.report.view)."""
+    by_name = {d["name"]: d for d in r["designs"]}
     return {"head": view.head(cmp, kind="comparison", title_suffix="floating-track comparison report",
-                              kicker="comparison report")}
+                              kicker="comparison report"),
+            "ranking": [{**k, "design": by_name[k["name"]]} for k in r["ranking"]],
+            "designs": [{**d, "sha256_short": d["sha256"][:16]} for d in r["designs"]],
+            "il_colspan": len(r["insertion_loss"]["bands_nominal_hz"]) + 1}
 
 
 def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
