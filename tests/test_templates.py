@@ -46,14 +46,6 @@ RULES = {
 #: The one arithmetic allowed: the table-number counter of macros.html.j2 (numbering, like loop.index).
 TABLE_COUNTER = "set ns.table = ns.table + 1"
 
-#: Templates not yet converted to the view, with the reason; the test below fails when one of them
-#: becomes clean (remove it here then) so that this list cannot go stale.
-NOT_YET = {
-    "sweep/report.html.j2": "metric unit conversions (× 1000 mm, 100 × %), Δ columns of the sensitivities, best grid"
-                            " lookups inside the template",
-}
-
-
 def violations(text: str) -> list[tuple[str, str]]:
     """(rule, tag) for every tag of a template's text that breaks the rule."""
     found = []
@@ -86,10 +78,7 @@ def _templates() -> list[str]:
 @pytest.mark.parametrize("name", _templates())
 def test_templates_only_present(name):
     bad = violations((TEMPLATES / name).read_text(encoding="utf-8"))
-    if name in NOT_YET:
-        assert bad, f"{name} now follows the rule: remove it from NOT_YET"
-    else:
-        assert not bad, f"{name}: " + "; ".join(f"{rule}: {tag}" for rule, tag in bad[:5])
+    assert not bad, f"{name}: " + "; ".join(f"{rule}: {tag}" for rule, tag in bad[:5])
 
 
 # --------------------------------------------------------------------------- render with a view
