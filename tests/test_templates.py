@@ -9,7 +9,9 @@ THE RULE. Inside every Jinja tag of templates/ -- expressions ``{{ }}`` and stat
 3. no computing or looking-up filter, test or method: ``selectattr rejectattr select reject
    sum min max round abs int float default first last list sort unique batch slice dictsort
    groupby length``, ``range(``, ``.index(``, ``.startswith(``, ``.values(``, slices ``[a:b]``;
-4. no access to the scenario model (``sc``): templates read the results ``r`` and the view ``v``.
+4. no access to the scenario model (``sc``): templates read the results ``r`` and the view ``v``;
+5. no figure named by its id: a template shows the figures of a registry slot, ``v.figures["slot"]``
+   (reportgen.report.figures.REGISTRY and the comparison's and sweep's lists).
 
 Allowed: attribute and constant-subscript access, ``is none`` / ``is defined`` tests, truth tests,
 ``==`` / ``!=`` / ``in`` against a string literal (dispatch on a section id or a unit), loops over
@@ -41,6 +43,7 @@ RULES = {
         r"\|\s*(selectattr|rejectattr|select|reject|sum|min|max|round|abs|int|float|default|first|last|list|sort|"
         r"unique|batch|slice|dictsort|groupby|length)\b|\brange\(|\.index\(|\.startswith\(|\.values\(|\[[^\]]*:[^\]]*\]"),
     "scenario model": re.compile(r"\bsc\b"),
+    "figure by id": re.compile(r"(?<!v\.)\bfigures\b"),
 }
 
 #: The one arithmetic allowed: the table-number counter of macros.html.j2 (numbering, like loop.index).
@@ -66,6 +69,8 @@ def test_rule_detects_what_it_forbids():
     assert violations("{{ (a - b) | db }}")
     assert violations("{{ sc.track.slab.poisson_ratio | num }}")
     assert violations("{{ checks | rejectattr('passed') | list | length }}")
+    assert violations('{{ figure(figures["slab-per-mode"]) }}')
+    assert not violations('{% for f in v.figures["track:per-mode"] %}{{ figure(f) }}{% endfor %}')
     assert not violations('{{ o.delta_db | db }} {{ "2–4" }} {% if s.id == "summary" %}{%- if x is none -%}')
     assert not violations('{{ v.field.readings | map("num", 3) | join(" – ") }} {{ "a" ~ b }}')
     assert not violations("{% for k, x in r.software.versions.items() %}{{ row.ratio[1] | num(2) }}")
@@ -108,7 +113,7 @@ def rendered():
         env.get_template = get_template  # type: ignore[method-assign]
         return env
 
-    html = {}
+    html, data = {}, {}
     render.template_env = recording_env
     try:
         for name in FAST:
@@ -116,14 +121,15 @@ def rendered():
             results = kinds.KINDS[sc.kind].compute(sc, text)
             figs = figmod.build_all(results)
             html[name] = render.render_html(sc, results, figs, text, for_pdf=False)
+            data[name] = (results, figs)
             pickle.dumps(render.design_view(sc, results))  # the view is plain data
     finally:
         render.template_env = env_factory
-    return html, loaded
+    return html, loaded, data
 
 
 def test_every_design_template_renders_from_a_view(rendered):
-    html, loaded = rendered
+    html, loaded, _ = rendered
     # extends, include and import load through the environment's get_template too
     design = {n for n in _templates() if n.startswith("sections/")} | {"report.html.j2", "base.html.j2",
                                                                        "macros.html.j2"}
@@ -134,7 +140,7 @@ def test_every_design_template_renders_from_a_view(rendered):
 
 
 def test_view_values_from_independent_numbers(rendered):
-    html, _ = rendered
+    html, _, _ = rendered
     # Appendix A: kappa1 of the 1975 example; 1 ft = 0.3048 m exactly, so m⁻⁴ × 0.3048⁴ = ft⁻⁴.
     from reportgen.report import view
 
@@ -147,3 +153,45 @@ def test_view_values_from_independent_numbers(rendered):
     # 16 Hz band against a 16.1 Hz resonance: ratio 0.994 is inside the ±6 % window, 12.5 Hz (0.78) is not
     lo, hi = view.RESONANCE_BAND_WINDOW
     assert lo < 16.0 / 16.1 < hi and not lo < 12.5 / 16.1 < hi
+
+
+def _slots_used(*names: str) -> set[str]:
+    return {m for n in names for m in re.findall(r'v\.figures\["([^"]+)"\]', (TEMPLATES / n).read_text(encoding="utf-8"))}
+
+
+def test_every_registry_slot_is_shown_and_every_shown_slot_registered():
+    from reportgen.comparison import figures as cfig
+    from reportgen.report import figures as figmod
+    from reportgen.sweep import figures as sfig
+
+    design = [n for n in _templates() if n.startswith("sections/")]
+    assert _slots_used(*design) == set(figmod.SLOTS)
+    assert _slots_used("comparison/report.html.j2") == set(cfig.SLOTS)
+    assert _slots_used("sweep/report.html.j2") == set(sfig.SLOTS)
+
+
+def _has(results: dict, path: str) -> bool:
+    node = results
+    for key in path.split("."):
+        if not isinstance(node, dict) or node.get(key) is None:
+            return False
+        node = node[key]
+    return True
+
+
+def test_a_figure_is_drawn_only_when_the_keys_it_declares_are_present(rendered):
+    from reportgen.report import figures as figmod
+
+    _, _, data = rendered
+    checked = 0
+    for name, (results, figs) in data.items():
+        models = set(results["models"]) | ({"any_track"} if {"floating_slab", "floating_ties"} & set(results["models"])
+                                           else set())
+        for spec in figmod.REGISTRY:
+            if spec.model in models:
+                missing = [p for p in spec.needs if not _has(results, p)]
+                if missing:  # what the registry says it reads is absent: the builder must draw nothing
+                    assert spec.builder(results) is None, (name, spec.builder.__name__, missing)
+                checked += 1
+        assert all(f.slot in figmod.SLOTS for f in figs)
+    assert checked >= 20

@@ -164,8 +164,12 @@ def insertion_loss_figure(r: dict) -> Figure:
     return fig
 
 
+#: The comparison report's figure registry: (slot, builder) in report order.
+REGISTRY = [("spectra", sdof_overlay), ("spectra", exact_overlay), ("spectra", per_mode_overlay),
+            ("insertion-loss", insertion_loss_figure)]
+SLOTS = list(dict.fromkeys(slot for slot, _ in REGISTRY))
+
+
 def build_all(r: dict) -> list[Figure]:
-    figs = [f for f in (sdof_overlay(r), exact_overlay(r), per_mode_overlay(r), insertion_loss_figure(r)) if f is not None]
-    for i, f in enumerate(figs, start=1):
-        f.number = i
-    return figs
+    """Every comparison figure the results support, numbered, each with its slot."""
+    return figmod.place([(slot, builder(r)) for slot, builder in REGISTRY])

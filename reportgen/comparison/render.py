@@ -19,6 +19,7 @@ from typing import Any
 
 from reportgen.comparison import figures as cfig
 from reportgen.report import pipeline, view
+from reportgen.report.figures import by_slot
 from reportgen.report.formatting import csv_table
 
 SECTIONS = [
@@ -91,11 +92,12 @@ def insertion_loss_csv(r: dict) -> str:
     return csv_table(header, rows)
 
 
-def comparison_view(cmp, r: dict) -> dict[str, Any]:
-    """The comparison report's view (reportgen.report.view)."""
+def comparison_view(cmp, r: dict, figs: list | None = None) -> dict[str, Any]:
+    """The comparison report's view (reportgen.report.view), with its figures by slot."""
     by_name = {d["name"]: d for d in r["designs"]}
     return {"head": view.head(cmp, kind="comparison", title_suffix="floating-track comparison report",
                               kicker="comparison report"),
+            "figures": by_slot(figs or [], cfig.SLOTS),
             "ranking": [{**k, "design": by_name[k["name"]]} for k in r["ranking"]],
             "designs": [{**d, "sha256_short": d["sha256"][:16]} for d in r["designs"]],
             "il_colspan": len(r["insertion_loss"]["bands_nominal_hz"]) + 1}
@@ -104,7 +106,7 @@ def comparison_view(cmp, r: dict) -> dict[str, Any]:
 def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
     css = pipeline.stylesheet(cmp.report.paper, for_pdf=for_pdf, extra=["comparison/comparison.css"])
     return pipeline.template_env().get_template("comparison/report.html.j2").render(
-        r=r, v=comparison_view(cmp, r), figures={f.id: f for f in figs}, figure_list=figs, sections=sections(),
+        r=r, v=comparison_view(cmp, r, figs), figure_list=figs, sections=sections(),
         rows=summary_rows(r), css=css, for_pdf=for_pdf, date=pipeline.report_date(cmp), scenario_text=scenario_text,
     )
 

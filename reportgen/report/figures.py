@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import io
 import re
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -65,6 +66,8 @@ class Figure:
     svg: str = ""
     columns: list[Series] = field(default_factory=list)
     number: int = 0
+    #: where the report shows it, "section:place" (set by the figure registry)
+    slot: str = ""
 
     def csv(self) -> str:
         """CSV text: one column per series, rows padded with empty cells."""
@@ -187,19 +190,33 @@ def sdof_spectrum(results: dict) -> Figure:
 
 
 def build_all(results: dict) -> list[Figure]:
-    """Every figure the results support, numbered in report order."""
-    figs = []
+    """Every figure the results support, numbered in report order, each with its registry slot."""
     models = set(results["models"])
     if models & {"floating_slab", "floating_ties"}:
         models.add("any_track")
-    for model, builder in BUILDERS:
-        if model in models:
-            fig = builder(results)
-            if fig is not None:
-                figs.append(fig)
+    return place([(spec.slot, spec.builder(results)) for spec in REGISTRY if spec.model in models])
+
+
+def place(slotted: Iterable[tuple[str, Figure | None]]) -> list[Figure]:
+    """The figures that were drawn (builders return None for absent data), each given its slot
+    and numbered in order."""
+    figs = []
+    for slot, fig in slotted:
+        if fig is not None:
+            fig.slot = slot
+            figs.append(fig)
     for i, fig in enumerate(figs, start=1):
         fig.number = i
     return figs
+
+
+def by_slot(figs: list[Figure], slots: Iterable[str]) -> dict[str, list[Figure]]:
+    """The figures of each slot in report order (every slot of ``slots`` present, possibly empty):
+    what a template loops over instead of naming figure ids."""
+    out: dict[str, list[Figure]] = {slot: [] for slot in slots}
+    for f in figs:
+        out.setdefault(f.slot, []).append(f)
+    return out
 
 
 # --------------------------------------------------------------------------- field case
@@ -726,27 +743,39 @@ def static_deflection(results: dict) -> Figure | None:
                    draw, [Series("x_m", inf["x_m"]), Series("deflection_m_per_n", inf["deflection_m_per_n"])])
 
 
-#: Figure builders in report order (the order of the report's sections), each with the
-#: model whose presence it needs; a builder may return None when its data are absent.
-BUILDERS = [
-    ("sdof", sdof_family),
-    ("sdof", sdof_spectrum),
-    ("floating_slab", slab_rail_dispersion),
-    ("floating_slab", slab_dispersion),
-    ("floating_slab", slab_coupled_dispersion),
-    ("floating_slab", slab_mode_shapes),
-    ("floating_slab", slab_rail_impedance),
-    ("floating_slab", slab_transmissibility),
-    ("floating_slab", slab_bands_5hz),
-    ("floating_slab", slab_exact_vs_1975),
-    ("floating_ties", ties_exact_vs_1975),
-    ("any_track", slab_per_mode),
-    ("any_track", slab_vs_sdof),
-    ("floating_slab", slab_radiated_power),
-    ("any_track", excitation_roughness),
-    ("any_track", excitation_bands),
-    ("sdof", static_deflection),
-    ("sdof", passage_figure),
-    ("field", field_insertion_loss),
-    ("field", field_claim),
+@dataclass(frozen=True)
+class FigureSpec:
+    """One entry of the figure registry: where the figure goes, what draws it, what it reads."""
+
+    slot: str  #: "section:place" in the report's templates
+    model: str  #: the model whose presence it needs ("any_track": slab or ties)
+    builder: Callable[[dict], Figure | None]  #: returns None when its data are absent
+    needs: tuple[str, ...]  #: the results keys it reads (dotted paths)
+
+
+#: The figure registry of the design report, in report order (the order of the sections).
+REGISTRY = [
+    FigureSpec("sdof:spectra", "sdof", sdof_family, ("derived", "sdof.family")),
+    FigureSpec("sdof:spectra", "sdof", sdof_spectrum, ("derived", "sdof.asymptote_equation", "spectra")),
+    FigureSpec("slab:free-waves", "floating_slab", slab_rail_dispersion, ("slab.dispersion",)),
+    FigureSpec("slab:free-waves", "floating_slab", slab_dispersion, ("slab.dispersion",)),
+    FigureSpec("slab:free-waves", "floating_slab", slab_coupled_dispersion, ("derived.coincidence_hz", "slab.dispersion")),
+    FigureSpec("slab:free-waves", "floating_slab", slab_mode_shapes, ("slab.mode_shapes",)),
+    FigureSpec("slab:impedance", "floating_slab", slab_rail_impedance, ("spectra",)),
+    FigureSpec("slab:impedance", "floating_slab", slab_transmissibility, ("slab.transmissibility",)),
+    FigureSpec("slab:floor-force", "floating_slab", slab_bands_5hz, ("slab.bands_5hz",)),
+    FigureSpec("slab:floor-force", "floating_slab", slab_exact_vs_1975, ("spectra",)),
+    FigureSpec("ties:exact-vs-1975", "floating_ties", ties_exact_vs_1975, ("spectra",)),
+    FigureSpec("track:per-mode", "any_track", slab_per_mode, ("slab.per_mode_db", "slab.rest_modes_db", "spectra")),
+    FigureSpec("track:vs-sdof", "any_track", slab_vs_sdof, ("spectra",)),
+    FigureSpec("slab:radiated-power", "floating_slab", slab_radiated_power, ("spectra",)),
+    FigureSpec("excitation:roughness", "any_track", excitation_roughness, ("excitation", "spectra")),
+    FigureSpec("excitation:bands", "any_track", excitation_bands, ("excitation",)),
+    FigureSpec("static:influence", "sdof", static_deflection, ("static",)),
+    FigureSpec("passage:frequencies", "sdof", passage_figure, ("passage",)),
+    FigureSpec("field:insertion-loss", "field", field_insertion_loss, ("field",)),
+    FigureSpec("field:claims", "field", field_claim, ("field",)),
 ]
+
+#: Every slot of the design report.
+SLOTS = list(dict.fromkeys(spec.slot for spec in REGISTRY))

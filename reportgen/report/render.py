@@ -54,10 +54,11 @@ def sections_for(results: dict) -> list[dict[str, str]]:
         sec["number"] = str(i)
     return s
 
-def design_view(sc, results: dict) -> dict[str, Any]:
-    """The design report's view (reportgen.report.view)."""
+def design_view(sc, results: dict, figs: list | None = None) -> dict[str, Any]:
+    """The design report's view (reportgen.report.view), with its figures by registry slot."""
     v: dict[str, Any] = {"head": view.head(sc, kind="design", title_suffix="floating-track design report",
-                                          kicker="design report")}
+                                          kicker="design report"),
+                         "figures": figmod.by_slot(figs or [], figmod.SLOTS)}
     v["summary"] = view.summary_view(results)
     models = results["models"]
     if "sdof" in models:
@@ -79,9 +80,8 @@ def render_html(sc, results: dict, figs: list, scenario_text: str, *, for_pdf: b
     tmpl = template_env().get_template("report.html.j2")
     return tmpl.render(
 
-        v=design_view(sc, results),
+        v=design_view(sc, results, figs),
         r=results,
-        figures={f.id: f for f in figs},
         figure_list=figs,
         sections=sections_for(results),
         css=stylesheet(sc.report.paper, for_pdf=for_pdf),

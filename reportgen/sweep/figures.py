@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from reportgen.report.figures import DESIGN_COLOR, Figure, Series, render
+from reportgen.report.figures import DESIGN_COLOR, Figure, Series, place, render
 
 BAND_COLOR = "#2e86c1"
 
@@ -285,28 +285,32 @@ def optimiser_path(r: dict, fig_id: str) -> Figure | None:
     return fig
 
 
+#: The sweep report's figure slots (its section ids), in report order.
+SLOTS = ["grid", "sensitivity", "montecarlo", "optimum"]
+
+
 def build_all(r: dict) -> list[Figure]:
+    """Every sweep figure the results support, numbered, each with its slot (section)."""
     ms = r["metrics"]
-    figs = []
     primary = ms[0]
     second = next((m for m in ms[1:] if m not in ("all_checks_passed", "checks_passed", "checks_total")), None)
+    figs: list[tuple[str, Figure | None]] = []
     for m, tag in ((primary, "1"), (second, "2")):
         if m is not None:
-            figs.append(heatmap(r, m, f"sweep-heatmap-{tag}"))
+            figs.append(("grid", heatmap(r, m, f"sweep-heatmap-{tag}")))
     for m, tag in ((primary, "1"), (second, "2")):
         if m is not None:
-            figs.append(lines(r, m, f"sweep-lines-{tag}"))
-    figs.append(tornado(r, primary, "sweep-tornado"))
-    figs.append(mc_bands(r, "integrated_force_exact_db", "mc-pi-f", "Monte-Carlo bands of the exact integrated floor-force spectrum",
-                         "10 log10 Π_F/S_q [dB re 1 m⁻²]"))
-    figs.append(mc_bands(r, "insertion_loss_exact_db", "mc-insertion-loss", "Monte-Carlo bands of the insertion loss",
-                         "Insertion loss [dB]", extra="sdof_insertion_loss_db"))
-    if not any(f is not None and f.id == "mc-insertion-loss" for f in figs):
-        figs.append(mc_bands(r, "sdof_insertion_loss_db", "mc-sdof-insertion-loss", "Monte-Carlo bands of the SDOF insertion loss",
-                             "Insertion loss [dB]"))
-    figs.append(mc_histogram(r, primary, "mc-histogram"))
-    figs.append(optimiser_path(r, "optimiser-path"))
-    shown = [f for f in figs if f is not None]
-    for i, f in enumerate(shown, start=1):
-        f.number = i
-    return shown
+            figs.append(("grid", lines(r, m, f"sweep-lines-{tag}")))
+    figs.append(("sensitivity", tornado(r, primary, "sweep-tornado")))
+    figs.append(("montecarlo", mc_bands(r, "integrated_force_exact_db", "mc-pi-f",
+                                        "Monte-Carlo bands of the exact integrated floor-force spectrum",
+                                        "10 log10 Π_F/S_q [dB re 1 m⁻²]")))
+    figs.append(("montecarlo", mc_bands(r, "insertion_loss_exact_db", "mc-insertion-loss",
+                                        "Monte-Carlo bands of the insertion loss", "Insertion loss [dB]",
+                                        extra="sdof_insertion_loss_db")))
+    if not any(f is not None and f.id == "mc-insertion-loss" for _, f in figs):
+        figs.append(("montecarlo", mc_bands(r, "sdof_insertion_loss_db", "mc-sdof-insertion-loss",
+                                            "Monte-Carlo bands of the SDOF insertion loss", "Insertion loss [dB]")))
+    figs.append(("montecarlo", mc_histogram(r, primary, "mc-histogram")))
+    figs.append(("optimum", optimiser_path(r, "optimiser-path")))
+    return place(figs)

@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from reportgen.report import pipeline, view
+from reportgen.report.figures import by_slot
 from reportgen.sweep import figures as sfig
 from reportgen.sweep.figures import short
 from reportgen.sweep.optimiser import PENALTY
@@ -61,7 +62,7 @@ def _best_grid(r: dict) -> dict | None:
 
 def sweep_view(sc, r: dict, figs: list | None = None) -> dict[str, Any]:
     """The sweep report's view (reportgen.report.view): metrics shown, display units (mm, %),
-    Δ columns of the sensitivities, the best grid design and each section's figures."""
+    Δ columns of the sensitivities, the best grid design and each section's figures (by slot)."""
     figs = figs or []
     base = r["base"]["result"]["metrics"]
     shown = [m for m in r["metrics"] if m != "all_checks_passed"]
@@ -71,8 +72,7 @@ def sweep_view(sc, r: dict, figs: list | None = None) -> dict[str, Any]:
         "shown": shown, "grid_shown": shown[:4], "sens_shown": shown[:3],
         "n_frequencies": len(r["frequency_hz"]), "f_max_hz": r["frequency_hz"][-1],
         "penalty": f"{PENALTY:g}",
-        "grid_figures": [f for f in figs if f.id.startswith(("sweep-heatmap", "sweep-lines"))],
-        "mc_figures": [f for f in figs if f.id.startswith("mc-")],
+        "figures": by_slot(figs, sfig.SLOTS),
         "best_grid": _best_grid(r) if "grid" in r else None,
     }
     if "grid" in r:
@@ -101,7 +101,7 @@ def render_html(sc, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -
     env = pipeline.template_env({"short": short, "unit": _unit})
     css = pipeline.stylesheet(sc.report.paper, for_pdf=for_pdf, extra=["sweep/sweep.css"])
     return env.get_template("sweep/report.html.j2").render(
-        r=r, v=sweep_view(sc, r, figs), figures={f.id: f for f in figs}, figure_list=figs, sections=sections_for(r),
+        r=r, v=sweep_view(sc, r, figs), figure_list=figs, sections=sections_for(r),
         css=css, for_pdf=for_pdf, date=pipeline.report_date(sc), scenario_text=scenario_text)
 
 
