@@ -25,6 +25,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from reportgen.analysis.sdof import RESONANCE_RANGE_HZ  # noqa: E402
+from reportgen.analysis.slab import RHO0_C0  # noqa: E402
 from reportgen.report.formatting import csv_name, csv_number  # noqa: E402
 
 #: matplotlib settings of every figure (fixed font, text as paths, no simplification).
@@ -175,7 +177,8 @@ def sdof_spectrum(results: dict) -> Figure:
         ax.semilogx(x, s["sdof_transmissibility_db"], color=DESIGN_COLOR, lw=2.0, label="T_F (exact SDOF)")
         ax.semilogx(x, s["sdof_asymptote_db"], color="0.35", lw=1.0, ls="--", label=f"asymptote, eq. {eq}")
         ax.axvline(d["slab_resonance_hz"], color="0.4", lw=0.6, ls=":")
-        ax.axvspan(8.0, 25.0, color="#2e86c1", alpha=0.08, lw=0, label="8-25 Hz (§4)")
+        lo_hz, hi_hz = RESONANCE_RANGE_HZ
+        ax.axvspan(lo_hz, hi_hz, color="#2e86c1", alpha=0.08, lw=0, label=f"{lo_hz:g}-{hi_hz:g} Hz (§4)")
         lo = min(s["sdof_transmissibility_db"])
         ax.set_ylim(max(lo - 5, -80), max(s["sdof_transmissibility_db"]) + 5)
         ax.set_xlim(x[0], x[-1])
@@ -639,7 +642,7 @@ def slab_radiated_power(results: dict) -> Figure | None:
         ax.legend(loc="lower right", fontsize=7)
 
     return _simple("slab-radiated-power", "Sound power radiated by the slab (eq. 2.46)",
-                   "W_rad/S_q = ρ₀c₀σ_rad ω² (Π_F/S_q)/(K_s²(1+δ_s²)) with ρ₀c₀ = 413 kg/(m² s) (air, 20 °C). σ_rad = 1 "
+                   f"W_rad/S_q = ρ₀c₀σ_rad ω² (Π_F/S_q)/(K_s²(1+δ_s²)) with ρ₀c₀ = {RHO0_C0:.0f} kg/(m² s) (air, 20 °C). σ_rad = 1 "
                    "above 70 Hz ([6] of the 1975 report); below 70 Hz σ_rad = 1 is kept as an upper bound (shaded).",
                    draw, [Series("frequency_hz", x), Series("radiated_power_per_force_db", s["radiated_power_per_force_db"])])
 

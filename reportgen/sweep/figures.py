@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from reportgen.analysis.sdof import RESONANCE_RANGE_HZ
 from reportgen.report.figures import DESIGN_COLOR, Figure, Series, place, render
 
 BAND_COLOR = "#2e86c1"
@@ -130,7 +131,7 @@ def lines(r: dict, m: str, fig_id: str) -> Figure | None:
         if ax0["spacing"] == "log":
             ax.set_xscale("log")
         if ax0["path"].endswith("resonance_frequency"):
-            ax.axvspan(8.0, 25.0, color=BAND_COLOR, alpha=0.06, lw=0)
+            ax.axvspan(*RESONANCE_RANGE_HZ, color=BAND_COLOR, alpha=0.06, lw=0)
         ax.set_xlabel(axis_label(ax0["path"], ax0["unit"]))
         ax.set_ylabel(metric_label(r, m))
         if fam is not None:
