@@ -1,0 +1,151 @@
+"""The figure machinery every report shares: settings, the Figure record, SVG output.
+
+Figures present results; they compute no physics. Every figure is drawn by a
+function taking the results dictionary and returning a :class:`Figure` with
+its SVG text and the CSV of every plotted series.
+
+Determinism: Agg backend, the DejaVu Sans font bundled with (pinned)
+matplotlib, text as paths, ``svg.hashsalt`` set per figure, no date or
+creator metadata, and every SVG id prefixed with the figure id so that several
+figures can be inlined into one HTML document.
+"""
+
+from __future__ import annotations
+
+import io
+import re
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import matplotlib.pyplot as plt  # noqa: E402
+
+from reportgen.report.formatting import csv_name, csv_number  # noqa: E402
+
+#: matplotlib settings of every figure (fixed font, text as paths, no simplification).
+RC: dict[str, Any] = {
+    "font.family": "DejaVu Sans",
+    "font.size": 9.0,
+    "svg.fonttype": "path",
+    "axes.grid": True,
+    "grid.alpha": 0.35,
+    "grid.linewidth": 0.5,
+    "axes.linewidth": 0.7,
+    "lines.linewidth": 1.3,
+    "legend.fontsize": 7.5,
+    "legend.frameon": False,
+    "figure.figsize": (6.4, 3.8),
+    "savefig.bbox": None,
+    "path.simplify": False,
+}
+
+DESIGN_COLOR = "#c0392b"
+FAMILY_CMAP = "viridis"
+
+
+@dataclass
+class Series:
+    """One column group of a figure's CSV."""
+
+    name: str
+    values: list[float]
+
+
+@dataclass
+class Figure:
+    """A rendered figure: SVG markup, its data, caption and number."""
+
+    id: str
+    title: str
+    caption: str
+    svg: str = ""
+    columns: list[Series] = field(default_factory=list)
+    number: int = 0
+    #: where the report shows it, "section:place" (set by the figure registry)
+    slot: str = ""
+
+    def csv(self) -> str:
+        """CSV text: one column per series, rows padded with empty cells."""
+        n = max(len(c.values) for c in self.columns)
+        lines = [",".join(csv_name(c.name) for c in self.columns)]
+        for i in range(n):
+            lines.append(",".join(csv_number(c.values[i]) if i < len(c.values) else "" for c in self.columns))
+        return "\n".join(lines) + "\n"
+
+
+_ID_RE = re.compile(r'\bid="([^"]+)"')
+_HREF_RE = re.compile(r'(xlink:href|href)="#([^"]+)"')
+_URL_RE = re.compile(r"url\(#([^)]+)\)")
+
+
+def _prefix_ids(svg: str, prefix: str) -> str:
+    svg = _ID_RE.sub(lambda m: f'id="{prefix}-{m.group(1)}"', svg)
+    svg = _HREF_RE.sub(lambda m: f'{m.group(1)}="#{prefix}-{m.group(2)}"', svg)
+    return _URL_RE.sub(lambda m: f"url(#{prefix}-{m.group(1)})", svg)
+
+
+def to_svg(fig, fig_id: str) -> str:
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None, "Format": None, "Type": None})
+    plt.close(fig)
+    text = buf.getvalue()
+    text = text[text.index("<svg"):]  # drop the XML declaration and DOCTYPE for inlining
+    text = _prefix_ids(text, fig_id)
+    # responsive in the browser, exact size kept by the viewBox
+    text = re.sub(r'<svg([^>]*?) width="([0-9.]+)pt" height="([0-9.]+)pt"',
+                  r'<svg\1 width="\2pt" height="\3pt" class="figure-svg"', text, count=1)
+    return text
+
+
+def figure_style(fig_id: str) -> Any:
+    """The rc context of one figure: :data:`RC` with ``svg.hashsalt`` = the figure id (stable SVG ids)."""
+    style: dict[Any, Any] = {**RC, "svg.hashsalt": fig_id}
+    return plt.rc_context(style)
+
+
+def render(fig_id: str, draw) -> str:
+    """Run ``draw(fig, ax)`` inside the project's rc context and return SVG text."""
+    with figure_style(fig_id):
+        fig, ax = plt.subplots(figsize=RC["figure.figsize"], layout="constrained")
+        draw(fig, ax)
+        return to_svg(fig, fig_id)
+
+
+def simple(fig_id, title, caption, draw, columns, figsize=None) -> Figure:
+    """A figure of one axes (``draw(fig, ax)``) or, with ``figsize``, of two side by side (``draw(fig, axes)``)."""
+    fig = Figure(id=fig_id, title=title, caption=caption)
+    if figsize is None:
+        fig.svg = render(fig_id, draw)
+    else:
+        with figure_style(fig_id):
+            f, axes = plt.subplots(1, 2, figsize=figsize, layout="constrained")
+            draw(f, axes)
+            fig.svg = to_svg(f, fig_id)
+    fig.columns = columns
+    return fig
+
+
+def place(slotted: Iterable[tuple[str, Figure | None]]) -> list[Figure]:
+    """The figures that were drawn (builders return None for absent data), each given its slot
+    and numbered in order."""
+    figs = []
+    for slot, fig in slotted:
+        if fig is not None:
+            fig.slot = slot
+            figs.append(fig)
+    for i, fig in enumerate(figs, start=1):
+        fig.number = i
+    return figs
+
+
+def by_slot(figs: list[Figure], slots: Iterable[str]) -> dict[str, list[Figure]]:
+    """The figures of each slot in report order (every slot of ``slots`` present, possibly empty):
+    what a template loops over instead of naming figure ids."""
+    out: dict[str, list[Figure]] = {slot: [] for slot in slots}
+    for f in figs:
+        out.setdefault(f.slot, []).append(f)
+    return out
