@@ -6,7 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from reportgen.report.figures import DESIGN_COLOR, Figure, Series, render
+from reportgen.analysis.sdof import RESONANCE_RANGE_HZ
+from reportgen.report.figures import DESIGN_COLOR, Figure, Series, place, render
 
 BAND_COLOR = "#2e86c1"
 
@@ -130,7 +131,7 @@ def lines(r: dict, m: str, fig_id: str) -> Figure | None:
         if ax0["spacing"] == "log":
             ax.set_xscale("log")
         if ax0["path"].endswith("resonance_frequency"):
-            ax.axvspan(8.0, 25.0, color=BAND_COLOR, alpha=0.06, lw=0)
+            ax.axvspan(*RESONANCE_RANGE_HZ, color=BAND_COLOR, alpha=0.06, lw=0)
         ax.set_xlabel(axis_label(ax0["path"], ax0["unit"]))
         ax.set_ylabel(metric_label(r, m))
         if fam is not None:
@@ -185,9 +186,9 @@ def tornado(r: dict, m: str, fig_id: str) -> Figure | None:
 
     def csv() -> str:  # the quantity's path first (text), then the numbers
         head, *body = plain().splitlines()
-        return "\n".join(["path," + head] + [f"{p},{line}" for p, line in zip(paths, body)]) + "\n"
+        return "\n".join(["path," + head] + [f"{p},{line}" for p, line in zip(paths, body, strict=False)]) + "\n"
 
-    fig.csv = csv
+    fig.csv = csv  # type: ignore[method-assign]
     return fig
 
 
@@ -262,8 +263,8 @@ def optimiser_path(r: dict, fig_id: str) -> Figure | None:
         n = [e["evaluation"] for e in h]
         v = [np.nan if e["metric"] is None else e["metric"] for e in h]
         feas = [e["feasible"] for e in h]
-        ax.scatter([a for a, ok in zip(n, feas) if ok], [b for b, ok in zip(v, feas) if ok], s=12, color=BAND_COLOR, label="feasible")
-        ax.scatter([a for a, ok in zip(n, feas) if not ok], [b for b, ok in zip(v, feas) if not ok], s=12, facecolor="white",
+        ax.scatter([a for a, ok in zip(n, feas, strict=False) if ok], [b for b, ok in zip(v, feas, strict=False) if ok], s=12, color=BAND_COLOR, label="feasible")
+        ax.scatter([a for a, ok in zip(n, feas, strict=False) if not ok], [b for b, ok in zip(v, feas, strict=False) if not ok], s=12, facecolor="white",
                    edgecolor="0.4", label="a check failed")
         best, cur = [], None
         sign = 1 if opt["goal"] == "minimise" else -1
@@ -285,28 +286,32 @@ def optimiser_path(r: dict, fig_id: str) -> Figure | None:
     return fig
 
 
+#: The sweep report's figure slots (its section ids), in report order.
+SLOTS = ["grid", "sensitivity", "montecarlo", "optimum"]
+
+
 def build_all(r: dict) -> list[Figure]:
+    """Every sweep figure the results support, numbered, each with its slot (section)."""
     ms = r["metrics"]
-    figs = []
     primary = ms[0]
     second = next((m for m in ms[1:] if m not in ("all_checks_passed", "checks_passed", "checks_total")), None)
+    figs: list[tuple[str, Figure | None]] = []
     for m, tag in ((primary, "1"), (second, "2")):
         if m is not None:
-            figs.append(heatmap(r, m, f"sweep-heatmap-{tag}"))
+            figs.append(("grid", heatmap(r, m, f"sweep-heatmap-{tag}")))
     for m, tag in ((primary, "1"), (second, "2")):
         if m is not None:
-            figs.append(lines(r, m, f"sweep-lines-{tag}"))
-    figs.append(tornado(r, primary, "sweep-tornado"))
-    figs.append(mc_bands(r, "integrated_force_exact_db", "mc-pi-f", "Monte-Carlo bands of the exact integrated floor-force spectrum",
-                         "10 log10 Π_F/S_q [dB re 1 m⁻²]"))
-    figs.append(mc_bands(r, "insertion_loss_exact_db", "mc-insertion-loss", "Monte-Carlo bands of the insertion loss",
-                         "Insertion loss [dB]", extra="sdof_insertion_loss_db"))
-    if not any(f is not None and f.id == "mc-insertion-loss" for f in figs):
-        figs.append(mc_bands(r, "sdof_insertion_loss_db", "mc-sdof-insertion-loss", "Monte-Carlo bands of the SDOF insertion loss",
-                             "Insertion loss [dB]"))
-    figs.append(mc_histogram(r, primary, "mc-histogram"))
-    figs.append(optimiser_path(r, "optimiser-path"))
-    figs = [f for f in figs if f is not None]
-    for i, f in enumerate(figs, start=1):
-        f.number = i
-    return figs
+            figs.append(("grid", lines(r, m, f"sweep-lines-{tag}")))
+    figs.append(("sensitivity", tornado(r, primary, "sweep-tornado")))
+    figs.append(("montecarlo", mc_bands(r, "integrated_force_exact_db", "mc-pi-f",
+                                        "Monte-Carlo bands of the exact integrated floor-force spectrum",
+                                        "10 log10 Π_F/S_q [dB re 1 m⁻²]")))
+    figs.append(("montecarlo", mc_bands(r, "insertion_loss_exact_db", "mc-insertion-loss",
+                                        "Monte-Carlo bands of the insertion loss", "Insertion loss [dB]",
+                                        extra="sdof_insertion_loss_db")))
+    if not any(f is not None and f.id == "mc-insertion-loss" for _, f in figs):
+        figs.append(("montecarlo", mc_bands(r, "sdof_insertion_loss_db", "mc-sdof-insertion-loss",
+                                            "Monte-Carlo bands of the SDOF insertion loss", "Insertion loss [dB]")))
+    figs.append(("montecarlo", mc_histogram(r, primary, "mc-histogram")))
+    figs.append(("optimum", optimiser_path(r, "optimiser-path")))
+    return place(figs)
