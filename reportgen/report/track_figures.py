@@ -6,7 +6,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 
-from reportgen.analysis.slab import RHO0_C0
+from reportgen.models.radiation import RHO0_C0_AIR as RHO0_C0
 from reportgen.report.figure_base import DESIGN_COLOR, Figure, Series
 from reportgen.report.figure_base import simple as _simple
 
