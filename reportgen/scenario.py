@@ -19,20 +19,29 @@ from typing import Annotated, Any, Literal, Optional
 import yaml
 from pydantic import (
     BaseModel,
+    BeforeValidator,
     ConfigDict,
     Field,
     ValidationError,
     WithJsonSchema,
-    BeforeValidator,
     model_validator,
 )
 
 from reportgen import units
-from reportgen.units import Kind, UnitError
+from reportgen.units import Kind
 
 SCHEMA_VERSION = 1
 
-__all__ = ["ScenarioError", "Scenario", "load", "load_text", "json_schema", "Q", "SCHEMA_VERSION"]
+__all__ = ["ScenarioError", "Scenario", "StrictModel", "load", "load_text", "json_schema", "Q", "SCHEMA_VERSION",
+           "MAX_FILE_BYTES", "MAX_NODES"]
+
+#: Largest scenario file read [bytes]; shipped scenarios are a few kB.
+MAX_FILE_BYTES = 1_000_000
+#: Most YAML values (mappings, lists, scalars) a document may hold once its aliases are
+#: expanded; bounds the work of nested aliases ("billion laughs"). Shipped scenarios hold < 500.
+MAX_NODES = 20_000
+#: Deepest nesting of mappings and lists.
+MAX_DEPTH = 50
 
 
 class ScenarioError(Exception):
@@ -109,8 +118,13 @@ SectionModulus = _quantity(units.SECTION_MODULUS)
 Stiffness = _quantity(units.STIFFNESS)
 
 
-class _Strict(BaseModel):
+class StrictModel(BaseModel):
+    """Base of every scenario block: unknown fields are errors, values are frozen."""
+
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+_Strict = StrictModel  # the track classes below still use the old private name
 
 
 def _exactly_one(obj: BaseModel, names: tuple[str, ...], what: str) -> None:
@@ -552,8 +566,30 @@ def _mark(node) -> tuple[int, int]:
     return (node.start_mark.line + 1, node.start_mark.column + 1)
 
 
-def _walk(node, path: tuple, located: _Located, file: str):
+class _Budget:
+    """Counts the YAML values built, aliases expanded, against :data:`MAX_NODES`."""
+
+    def __init__(self, file: str):
+        self.file, self.nodes = file, 0
+        self.constructor = yaml.SafeLoader("")
+
+    def spend(self, node, depth: int) -> None:
+        self.nodes += 1
+        if self.nodes > MAX_NODES:
+            line, col = _mark(node)
+            raise ScenarioError(self.file, line, col, "",
+                                f"YAML document too large: more than {MAX_NODES} values once aliases are expanded "
+                                "(nested aliases?); a scenario holds a few hundred")
+        if depth > MAX_DEPTH:
+            line, col = _mark(node)
+            raise ScenarioError(self.file, line, col, "", f"YAML nested too deeply: more than {MAX_DEPTH} levels")
+
+
+def _walk(node, path: tuple, located: _Located, file: str, budget: _Budget | None = None):
     """Build plain Python data from a composed YAML node, recording positions."""
+    if budget is None:
+        budget = _Budget(file)
+    budget.spend(node, len(path))
     located.value[path] = _mark(node)
     if isinstance(node, yaml.MappingNode):
         out = {}
@@ -566,12 +602,11 @@ def _walk(node, path: tuple, located: _Located, file: str):
                 line, col = _mark(key_node)
                 raise ScenarioError(file, line, col, ".".join(map(str, path + (key,))), "duplicate key")
             located.key[path + (key,)] = _mark(key_node)
-            out[key] = _walk(value_node, path + (key,), located, file)
+            out[key] = _walk(value_node, path + (key,), located, file, budget)
         return out
     if isinstance(node, yaml.SequenceNode):
-        return [_walk(v, path + (i,), located, file) for i, v in enumerate(node.value)]
-    constructor = yaml.SafeLoader("")
-    return constructor.construct_object(node, deep=True)
+        return [_walk(v, path + (i,), located, file, budget) for i, v in enumerate(node.value)]
+    return budget.constructor.construct_object(node, deep=True)
 
 
 _RANGE_HINTS = {
@@ -617,8 +652,13 @@ def parse_yaml(text: str, file: str = "<string>") -> tuple[dict, _Located]:
     """YAML text -> plain data and the position of every key and value."""
     if not text.strip():
         raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping (see `reportgen schema`)")
+    if len(text) > MAX_FILE_BYTES:
+        raise ScenarioError(file, 1, 1, "", f"file too large: {len(text)} characters, a scenario file may hold at most "
+                                            f"{MAX_FILE_BYTES}")
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except RecursionError:
+        raise ScenarioError(file, 1, 1, "", "YAML nested too deeply") from None
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
@@ -691,6 +731,10 @@ def load(path: str | Path) -> tuple[Any, str]:
     """Load and validate a scenario file. Returns the model and its raw text."""
     p = Path(path)
     try:
+        size = p.stat().st_size if p.is_file() else 0
+        if size > MAX_FILE_BYTES:
+            raise ScenarioError(str(path), 1, 1, "", f"file too large: {size} bytes, a scenario file may hold at most "
+                                                     f"{MAX_FILE_BYTES} bytes")
         raw = p.read_bytes()
     except FileNotFoundError:
         raise ScenarioError(str(path), 0, 0, "", "file not found") from None

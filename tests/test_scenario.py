@@ -143,3 +143,53 @@ def test_fuzz_units_only_raise_unit_error(text):
         pass
     else:
         assert math.isfinite(v)
+
+
+# --------------------------------------------------------------------------- resource limits
+
+
+def _nested_aliases(levels: int, fan: int) -> str:
+    lines = ["schema_version: 1", "name: lol", "title: Laughs", "a0: &a0 [" + ", ".join(["lol"] * fan) + "]"]
+    for i in range(1, levels):
+        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * fan) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def test_billion_laughs_fails_fast_with_a_location():
+    import time
+
+    text = _nested_aliases(9, 9)  # 9**9 values once expanded
+    t0 = time.perf_counter()
+    with pytest.raises(scn.ScenarioError) as exc:
+        scn.load_text(text, "lol.yaml")
+    assert time.perf_counter() - t0 < 1.0
+    err = exc.value
+    assert str(err).startswith("lol.yaml:") and "aliases" in err.message and str(scn.MAX_NODES) in err.message
+    assert err.line >= 4 and err.col > 1  # at an anchored value (line 4 on), not at 1:1
+
+
+def test_node_count_cap_without_aliases():
+    rows = "".join(f"  - {{frequency: \"{i + 1} Hz\", loss_factor: 0.1}}\n" for i in range(scn.MAX_NODES // 3 + 10))
+    with pytest.raises(scn.ScenarioError, match="too large") as exc:
+        scn.load_text(GOOD + "table:\n" + rows, "big.yaml")
+    assert exc.value.line > 10
+
+
+def test_small_aliases_still_work():
+    text = GOOD.replace("loss_factor: 0.1", "loss_factor: &eta 0.1") + "description: &d plain\n"
+    assert scn.load_text(text, "g.yaml").track.support.damping.loss_factor == 0.1
+
+
+def test_too_deep_nesting():
+    deep = GOOD + "description: " + "[" * 200 + "]" * 200 + "\n"
+    with pytest.raises(scn.ScenarioError, match="nested too deeply"):
+        scn.load_text(deep, "deep.yaml")
+
+
+def test_file_size_cap(tmp_path):
+    big = tmp_path / "big.yaml"
+    big.write_text(GOOD + "# " + "x" * scn.MAX_FILE_BYTES + "\n")
+    for call in (lambda: scn.load(big), lambda: scn.load_text(big.read_text(), str(big))):
+        with pytest.raises(scn.ScenarioError) as exc:
+            call()
+        assert (exc.value.line, exc.value.col) == (1, 1) and "file too large" in exc.value.message
