@@ -41,7 +41,8 @@ def _parser() -> argparse.ArgumentParser:
     c.add_argument("--scheduler", help="run a sweep on this Dask scheduler; default: local process pool")
     v = sub.add_parser("validate", help="check scenario files; print one line per file")
     v.add_argument("scenarios", nargs="+")
-    sub.add_parser("schema", help="print the scenario JSON Schema")
+    s = sub.add_parser("schema", help="print the scenario JSON Schema (or, with --results, the results JSON Schema)")
+    s.add_argument("--results", action="store_true", help="print the JSON Schema of results.json (every kind)")
     return p
 
 
@@ -49,7 +50,13 @@ def _run(args) -> int:
     from reportgen import scenario as scn
 
     if args.command == "schema":
-        sys.stdout.write(json.dumps(scn.json_schema(), indent=2, sort_keys=True) + "\n")
+        if args.results:
+            from reportgen.results import results_schema
+
+            schema = results_schema()
+        else:
+            schema = scn.json_schema()
+        sys.stdout.write(json.dumps(schema, indent=2, sort_keys=True) + "\n")
         return 0
     if args.command == "validate":
         status = 0
@@ -63,7 +70,6 @@ def _run(args) -> int:
         return status
 
     from reportgen import kinds
-    from reportgen.report.render import atomic_write_text, results_json
 
     if getattr(args, "scheduler", None):
         os.environ["REPORTGEN_SCHEDULER"] = args.scheduler
@@ -72,19 +78,27 @@ def _run(args) -> int:
     results = kind.compute(sc, text)
     if args.command == "compute":
         if args.out == "-":
-            sys.stdout.write(results_json(results))
+            sys.stdout.write(results.to_json())
         else:
-            atomic_write_text(Path(args.out), results_json(results))
+            from reportgen.report.render import atomic_write_text
+
+            atomic_write_text(Path(args.out), results.to_json())
         return 0
     kind.render(sc, results, text, Path(args.out))
     print(f"wrote {args.out}/report.html, report.pdf, results.json")
     return 0
 
 
+def _is_output_error(err: BaseException) -> bool:
+    """``err`` is the renderer's OutputError (checked without importing the renderer: if it was
+    never imported, nothing could raise it)."""
+    render = sys.modules.get("reportgen.report.render")
+    return render is not None and isinstance(err, render.OutputError)
+
+
 def main(argv=None) -> int:
     """Entry point of the ``reportgen`` console script."""
     from reportgen.scenario import ScenarioError
-    from reportgen.report.render import OutputError
 
     args = _parser().parse_args(argv)
     signal.signal(signal.SIGTERM, _terminate)
@@ -93,15 +107,15 @@ def main(argv=None) -> int:
     except ScenarioError as err:
         print(str(err), file=sys.stderr)
         return EXIT_BAD_INPUT
-    except OutputError as err:
-        print(f"reportgen: {err}", file=sys.stderr)
-        return 1
     except KeyboardInterrupt:
         print("reportgen: interrupted; nothing was written", file=sys.stderr)
         return 130
     except BrokenPipeError:  # pragma: no cover
         return 1
     except Exception as err:  # an internal error: one line, or the traceback on request
+        if _is_output_error(err):
+            print(f"reportgen: {err}", file=sys.stderr)
+            return 1
         if os.environ.get("REPORTGEN_DEBUG"):
             raise
         print(f"reportgen: internal error: {type(err).__name__}: {err} (set REPORTGEN_DEBUG=1 for the traceback)", file=sys.stderr)

@@ -1,7 +1,7 @@
 """Scenario -> results: runs the physics core and collects pure data (SI).
 
-The returned dictionary is the ``results.json`` contract documented in
-``docs/results.md``; templates and figures read it and compute no physics.
+The returned :class:`reportgen.results.DesignResults` is the ``results.json`` contract
+documented in ``docs/results.md``; templates and figures read it and compute no physics.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from reportgen.analysis import slab as slab_analysis
 from reportgen.analysis import static as static_analysis
 from reportgen.analysis import ties as ties_analysis
 from reportgen.analysis.common import scenario_inputs, as_list, frequency_grid
+from reportgen.results import DesignResults
 from reportgen.scenario import Scenario, sha256_text
 
 RESULTS_SCHEMA_VERSION = 1
@@ -42,7 +43,7 @@ def software_versions() -> dict[str, str]:
     return dict(_versions())
 
 
-def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str, Any]:
+def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> DesignResults:
     """Run every model the scenario describes and return the results contract.
 
     ``full=False`` computes only what :func:`reportgen.analysis.metrics.design_metrics`
@@ -99,4 +100,4 @@ def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str,
     from reportgen.analysis.metrics import design_metrics
 
     results["metrics"] = design_metrics(results)
-    return results
+    return DesignResults.model_validate(results)

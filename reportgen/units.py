@@ -24,10 +24,20 @@ Examples
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass
 from functools import lru_cache
 
-import pint
+# pint imports dask when it is installed (for dask arrays, which reportgen never gives it),
+# and dask imports Jinja2: hide dask while pint is imported, so loading a scenario stays light.
+_hide_dask = "dask" not in sys.modules
+if _hide_dask:
+    sys.modules["dask"] = None  # type: ignore[assignment]
+try:
+    import pint
+finally:
+    if _hide_dask:
+        del sys.modules["dask"]
 
 __all__ = ["Kind", "UnitError", "parse", "format_si", "KINDS"]
 
@@ -94,8 +104,11 @@ _SI_DIMENSION_UNITS = {
 
 @lru_cache(maxsize=1)
 def registry() -> pint.UnitRegistry:
-    """The project's unit registry (pint defaults: ``lb`` = pound-mass)."""
-    return pint.UnitRegistry()
+    """The project's unit registry (pint defaults: ``lb`` = pound-mass).
+
+    pint caches its parsed default definitions in the user's cache folder (keyed by their
+    content), which makes a warm ``reportgen validate`` four times faster to start."""
+    return pint.UnitRegistry(cache_folder=":auto:")
 
 
 def _describe_dimension(q: pint.Quantity) -> str:

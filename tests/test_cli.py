@@ -2,7 +2,6 @@
 
 import hashlib
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -110,3 +109,72 @@ def test_refuses_to_replace_foreign_directory(tmp_path):
     p = run("report", SDOF, "-o", foreign)
     assert p.returncode == 1 and "refusing" in p.stderr
     assert (foreign / "thesis.tex").read_text() == "keep me"
+
+
+def _billion_laughs() -> str:
+    """Nine levels of nine nested aliases: 9**9 (387 million) strings once expanded."""
+    lines = ["schema_version: 1", "name: lol", "title: Laughs", "a0: &a0 [" + ", ".join(["lol"] * 9) + "]"]
+    for i in range(1, 10):
+        lines.append(f"a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def test_nested_aliases_fail_fast_exit_2_nothing_written(tmp_path):
+    bad = tmp_path / "lol.yaml"
+    bad.write_text(_billion_laughs())
+    out = tmp_path / "out"
+    for cmd in (["report", bad, "-o", out], ["compute", bad, "-o", tmp_path / "r.json"], ["validate", bad]):
+        p = run(*cmd, timeout=30)  # before the fix this never returned
+        assert p.returncode == 2, (cmd, p.stderr)
+        lines = p.stderr.strip().splitlines()
+        assert len(lines) == 1 and "Traceback" not in p.stderr, p.stderr
+        # the one-line FILE:LINE:COL: form, at an anchored value (line 4 onwards)
+        file_, line, col, msg = lines[0].split(":", 3)
+        assert file_ == str(bad) and int(line) >= 4 and int(col) >= 1
+        assert "aliases" in msg and "too large" in msg
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["lol.yaml"]
+
+
+def test_oversized_file_exit_2(tmp_path):
+    from reportgen.scenario import MAX_FILE_BYTES
+
+    big = tmp_path / "big.yaml"
+    big.write_text("schema_version: 1\n# " + "x" * MAX_FILE_BYTES + "\n")
+    p = run("report", big, "-o", tmp_path / "out")
+    assert p.returncode == 2 and "Traceback" not in p.stderr
+    assert p.stderr.startswith(f"{big}:1:1: file too large") and str(MAX_FILE_BYTES) in p.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_schema_results_command():
+    from reportgen.results import results_schema
+
+    p = run("schema", "--results")
+    assert p.returncode == 0, p.stderr
+    schema = json.loads(p.stdout)
+    assert schema["title"] == "reportgen results"
+    assert schema == json.loads(json.dumps(results_schema()))
+    names = {ref["$ref"].rsplit("/", 1)[1] for ref in schema["anyOf"]}
+    assert names == {"DesignResults", "ComparisonResults", "SweepResults"}
+
+
+# modules that loading or validating a scenario must not import: plotting, templating, PDF, the physics core
+HEAVY = ("matplotlib", "weasyprint", "jinja2", "dask", "scipy.linalg", "scipy.integrate", "scipy.optimize",
+         "scipy.stats", "reportgen.compute", "reportgen.analysis.slab", "reportgen.models.slab_exact",
+         "reportgen.report.render", "reportgen.report.figures")
+
+
+def test_validate_and_loading_import_nothing_heavy():
+    files = [str(p) for p in sorted((ROOT / "scenarios").glob("*.yaml"))]
+    code = ("import sys, json\nfrom reportgen.cli import main\n"
+            f"status = main(['validate', *{files!r}])\n"
+            "from reportgen import scenario\n"
+            f"scenario.load({files[0]!r})\n"
+            "print(json.dumps([status, sorted(sys.modules)]))\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 0, p.stderr
+    status, modules = json.loads(p.stdout.strip().splitlines()[-1])
+    assert status == 0
+    loaded = [m for m in modules if any(m == h or m.startswith(h + ".") for h in HEAVY)]
+    assert loaded == []
+    assert "reportgen.scenario" in modules and "reportgen.comparison.schema" in modules  # the test sees the imports

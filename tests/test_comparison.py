@@ -7,7 +7,6 @@ import math
 import re
 import subprocess
 import sys
-import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -144,7 +143,7 @@ def test_insertion_loss_tables(results):
     for row in il["re_reference"]:
         d = by_name[row["name"]]
         if row["exact_db"] is not None:
-            want = [a - b for a, b in zip(ref["summary"]["integrated_force_exact_octave_db"], d["summary"]["integrated_force_exact_octave_db"])]
+            want = [a - b for a, b in zip(ref["summary"]["integrated_force_exact_octave_db"], d["summary"]["integrated_force_exact_octave_db"], strict=False)]
             assert row["exact_db"] == pytest.approx(want, abs=1e-12)
             assert row["exact_10_175_db"] == pytest.approx(ref["metrics"]["pi_f_10_175_db"] - d["metrics"]["pi_f_10_175_db"], abs=1e-12)
         # same mass, support stiffness and damping: the SDOF model sees no difference at all
@@ -292,7 +291,7 @@ def test_sdof_difference_matches_eq_2_47(tmp_path):
     _design(tmp_path, "b.yaml", "b", f0="16 Hz", eta=0.25, mass="500 kg/m^2")
     cmp = _write_case(tmp_path, ["a.yaml", "b.yaml"], "reference: a\nfrequency:\n  min: \"2 Hz\"\n  max: \"300 Hz\"\n  points: 120\n")
     model, text = load(cmp)
-    r = compute(model, text)
+    r = compute(model, text).to_data()
     assert [d["spectra"]["frequency_hz"][0] for d in r["designs"]] == [2.0, 2.0]
     assert all(len(d["spectra"]["frequency_hz"]) == 120 for d in r["designs"])
     il = r["insertion_loss"]
@@ -313,11 +312,11 @@ def test_sdof_difference_matches_eq_2_47(tmp_path):
         assert band_row["sdof_db"][j] == pytest.approx(10 * math.log10(ta / tb), abs=1e-4)
     # band-weighted 10-175 Hz SDOF level (the SDOF ranking metric), by hand
     x = np.geomspace(10.0, 175.0, 400001)
-    for d, (f0, eta) in zip(r["designs"], ((10.0, 0.1), (16.0, 0.25))):
+    for d, (f0, eta) in zip(r["designs"], ((10.0, 0.1), (16.0, 0.25)), strict=False):
         want = 10 * math.log10(np.trapezoid(_t2_eq_2_47(x, f0, eta), x) / (175.0 - 10.0))
         assert d["summary"]["sdof_transmissibility_10_175_db"] == pytest.approx(want, abs=1e-4)
     # no exact model anywhere: ranked by SDOF only, and said so
     assert {k["basis"] for k in r["ranking"]} == {"sdof"}
     assert "SDOF model only" in r["conclusion"][0]
     t10 = [d["summary"]["sdof_transmissibility_10_175_db"] for d in r["designs"]]
-    assert [k["name"] for k in r["ranking"]] == [d["name"] for _, d in sorted(zip(t10, r["designs"]), key=lambda t: t[0])]
+    assert [k["name"] for k in r["ranking"]] == [d["name"] for _, d in sorted(zip(t10, r["designs"], strict=False), key=lambda t: t[0])]

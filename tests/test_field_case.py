@@ -17,7 +17,7 @@ NYC = ROOT / "scenarios" / "nyc_parsons_1975.yaml"
 @pytest.fixture(scope="module")
 def results():
     sc, text = scenario.load(NYC)
-    return compute(sc, text)
+    return compute(sc, text).to_data()
 
 
 def test_passage_frequencies_fig_3_13(results):

@@ -16,19 +16,19 @@ LBF = LB * 9.80665
 @pytest.fixture(scope="module")
 def case1():
     sc, text = scenario.load("scenarios/manning1975_case1.yaml")
-    return compute(sc, text)
+    return compute(sc, text).to_data()
 
 
 @pytest.fixture(scope="module")
 def case2():
     sc, text = scenario.load("scenarios/manning1975_case2.yaml")
-    return compute(sc, text)
+    return compute(sc, text).to_data()
 
 
 @pytest.fixture(scope="module")
 def ties():
     sc, text = scenario.load("scenarios/manning1975_ties.yaml")
-    return compute(sc, text)
+    return compute(sc, text).to_data()
 
 
 def test_results_contract_keys(case1):

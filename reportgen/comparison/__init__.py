@@ -1,13 +1,17 @@
 """``kind: comparison``: several design scenarios side by side (issue 4).
 
-Importing this package registers the kind with :mod:`reportgen.kinds`.
+:mod:`reportgen.kinds` registers the kind by dotted paths into this package;
+importing it imports nothing heavy.
 """
 
 from __future__ import annotations
 
-from reportgen import kinds
-from reportgen.comparison.compute import compute
-from reportgen.comparison.render import render_comparison
-from reportgen.comparison.schema import Comparison, after_load
+from pathlib import Path
+from typing import Any
 
-kinds.register(kinds.Kind("comparison", Comparison, compute, render_comparison, after_load))
+
+def render(model: Any, results: Any, scenario_text: str, out: Path) -> dict:
+    """Render a comparison from its typed results (:class:`reportgen.results.ComparisonResults`)."""
+    from reportgen.comparison.render import render_comparison
+
+    return render_comparison(model, results.to_data(), scenario_text, out)

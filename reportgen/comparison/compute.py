@@ -17,29 +17,28 @@ Positive IL_AB: B transmits less force than A.
 
 from __future__ import annotations
 
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
+import reportgen
 from reportgen.analysis.common import damping_on_grid, sdof_transmissibility, support_stiffness_per_area
 from reportgen.analysis.slab import WEIGHTED_RANGE_HZ
+from reportgen.comparison.prose import conclusion as prose_conclusion
+from reportgen.compute import RESULTS_SCHEMA_VERSION, software_versions
+from reportgen.compute import compute as design_compute
 from reportgen.models import bands
 from reportgen.models import sdof as sdof_model
-from reportgen.compute import RESULTS_SCHEMA_VERSION, compute as design_compute, software_versions
-from reportgen.report.formatting import db as fmt_db
+from reportgen.results import ComparisonResults, DesignResults
 from reportgen.scenario import sha256_text
-
-import reportgen
 
 #: octave bands of the summary and insertion-loss tables (nominal Hz)
 BANDS = [16.0, 31.5, 63.0, 125.0]
 #: modes whose contributions are overlaid (index in results["slab"]["per_mode_db"])
 OVERLAY_MODES = {0: "translation", 1: "rocking"}
-#: band-weighted SDOF levels closer than this are "the same" in the conclusion [dB]
-SAME_DB = 0.05
 
 
-def _band_value(table: Optional[dict], key: str, nominal: float) -> Optional[float]:
+def _band_value(table: dict | None, key: str, nominal: float) -> float | None:
     if not table or nominal not in table.get("nominal_hz", []):
         return None
     v = table[key][table["nominal_hz"].index(nominal)]
@@ -54,7 +53,7 @@ def _neg(a):
     return None if a is None else -float(a)
 
 
-def _sdof_weighted_db(sc) -> Optional[float]:
+def _sdof_weighted_db(sc) -> float | None:
     """10 log10 of the band energy average of T_F^2 over 10-175 Hz, integrated analytically
     (the design's own damping model, eq. 2.47/2.49), as the SDOF octave bands are: a single
     number that does not depend on the frequency grid."""
@@ -138,7 +137,7 @@ def _ranking(designs: list[dict]) -> list[dict]:
 
 def _il_row(name, label, sdof, exact, sdof_w, exact_w) -> dict:
     return {"name": name, "label": label, "sdof_db": sdof, "exact_db": exact,
-            "sdof_minus_exact_db": [_sub(a, b) for a, b in zip(sdof, exact)] if exact is not None else None,
+            "sdof_minus_exact_db": [_sub(a, b) for a, b in zip(sdof, exact, strict=False)] if exact is not None else None,
             "sdof_10_175_db": sdof_w, "exact_10_175_db": exact_w, "sdof_minus_exact_10_175_db": _sub(sdof_w, exact_w)}
 
 
@@ -155,10 +154,10 @@ def _insertion_loss(designs: list[dict], ref_name: str) -> dict[str, Any]:
         if d is ref:
             continue
         s = d["summary"]
-        sdof = [_sub(a, b) for a, b in zip(rs["sdof_transmissibility_octave_db"], s["sdof_transmissibility_octave_db"])]
+        sdof = [_sub(a, b) for a, b in zip(rs["sdof_transmissibility_octave_db"], s["sdof_transmissibility_octave_db"], strict=False)]
         exact = None
         if rs["integrated_force_exact_octave_db"] is not None and s["integrated_force_exact_octave_db"] is not None:
-            exact = [_sub(a, b) for a, b in zip(rs["integrated_force_exact_octave_db"], s["integrated_force_exact_octave_db"])]
+            exact = [_sub(a, b) for a, b in zip(rs["integrated_force_exact_octave_db"], s["integrated_force_exact_octave_db"], strict=False)]
         re_ref.append(_il_row(d["name"], d["label"], sdof, exact,
                               _sub(rs["sdof_transmissibility_10_175_db"], s["sdof_transmissibility_10_175_db"]),
                               _sub(rs["integrated_force_10_175_db"], s["integrated_force_10_175_db"])))
@@ -170,10 +169,10 @@ def _insertion_loss(designs: list[dict], ref_name: str) -> dict[str, Any]:
         for d in designs:
             if d is ref:
                 continue
-            sd = [a - b for a, b in zip(ref["spectra"]["sdof_transmissibility_db"], d["spectra"]["sdof_transmissibility_db"])]
+            sd = [a - b for a, b in zip(ref["spectra"]["sdof_transmissibility_db"], d["spectra"]["sdof_transmissibility_db"], strict=False)]
             ex = None
             if ref["spectra"]["integrated_force_exact_db"] is not None and d["spectra"]["integrated_force_exact_db"] is not None:
-                ex = [a - b for a, b in zip(ref["spectra"]["integrated_force_exact_db"], d["spectra"]["integrated_force_exact_db"])]
+                ex = [a - b for a, b in zip(ref["spectra"]["integrated_force_exact_db"], d["spectra"]["integrated_force_exact_db"], strict=False)]
             rows.append({"name": d["name"], "label": d["label"], "sdof_db": sd, "exact_db": ex})
         spectra = {"frequency_hz": f_ref, "re_reference": rows}
     return {
@@ -195,104 +194,26 @@ def _insertion_loss(designs: list[dict], ref_name: str) -> dict[str, Any]:
     }
 
 
-def _fmt_band(b: float) -> str:
-    return f"{b:g} Hz"
+def compute(cmp, scenario_text: str) -> ComparisonResults:
+    """Compute every design of the comparison (with the shared frequency grid, if given).
 
-
-def _join(items: list[str]) -> str:
-    if len(items) <= 1:
-        return "".join(items)
-    return ", ".join(items[:-1]) + " and " + items[-1]
-
-
-def _conclusion(designs: list[dict], ranking: list[dict], il: dict) -> list[str]:
-    by_name = {d["name"]: d for d in designs}
-    out: list[str] = []
-    lo, hi = WEIGHTED_RANGE_HZ
-    exact = [r for r in ranking if r["basis"] == "exact"]
-    sdof_only = [r for r in ranking if r["basis"] == "sdof"]
-    if exact:
-        best = exact[0]
-        others = [f"{r['label']} (+{fmt_db(r['above_best_db'])} dB)" for r in exact[1:]]
-        s = (f"By the band-weighted exact integrated floor-force spectrum Π_F/S_q over {lo:g}–{hi:g} Hz (§2.11), "
-             f"{best['label']} transmits least force to the tunnel floor ({fmt_db(best['value_db'])} dB re 1 m⁻²)")
-        s += (f"; then {_join(others)}." if others else ".")
-        out.append(s)
-    else:
-        out.append(f"No design has a rail, so none has the exact model; all are ranked by the SDOF model only.")
-    if sdof_only and exact:
-        names = _join([r["label"] for r in sdof_only])
-        vals = _join([f"{fmt_db(r['value_db'])} dB" for r in sdof_only])
-        out.append(f"{names} {'has' if len(sdof_only) == 1 else 'have'} no exact model (no rail is given) and "
-                   f"{'is' if len(sdof_only) == 1 else 'are'} ranked by the SDOF model only "
-                   f"(band-weighted 10 log10 T_F² over {lo:g}–{hi:g} Hz: {vals}), which cannot be compared with Π_F.")
-    sd = [(d["summary"]["sdof_transmissibility_10_175_db"], d) for d in designs if d["summary"]["sdof_transmissibility_10_175_db"] is not None]
-    if len(sd) >= 2:
-        vals = [v for v, _ in sd]
-        if max(vals) - min(vals) < SAME_DB:
-            which = "both designs" if len(sd) == 2 else f"all {len(sd)} designs"
-            tail = "; only the exact model separates them." if exact else "."
-            out.append(f"The SDOF model gives the same band-weighted transmissibility ({fmt_db(vals[0])} dB) for "
-                       f"{which}, so it cannot tell them apart{tail}")
-        else:
-            order = sorted(sd, key=lambda t: (t[0], t[1]["name"]))
-            out.append("By the SDOF model alone the order is " + _join([f"{d['label']} ({fmt_db(v)} dB)" for v, d in order]) + ".")
-    over = []
-    for row in il["re_rigid"]:
-        diffs = row["sdof_minus_exact_db"]
-        if not diffs:
-            continue
-        pairs = [(v, b) for v, b in zip(diffs, il["bands_nominal_hz"]) if v is not None]
-        if not pairs:
-            continue
-        v, b = max(pairs)
-        word = "overestimates" if v > 0 else "underestimates"
-        over.append(f"{row['label']} by up to {fmt_db(abs(v))} dB ({_fmt_band(b)} octave)" if v > 0 else
-                    f"{row['label']} ({word} in every band, least by {fmt_db(abs(v))} dB at {_fmt_band(b)})")
-    if over:
-        out.append("Against rigid mounting, the SDOF model overestimates the insertion loss of " + _join(over)
-                   + " compared with the exact model (§2.9: the simple model can overestimate the performance by over 10 dB).")
-    passing, failing = [], []
-    for d in designs:
-        failed = [c for c in d["checks"] if not c["passed"]]
-        if failed:
-            failing.append(f"{d['label']} fails {len(failed)} of {len(d['checks'])} checks: "
-                           + "; ".join(f"{c['title']} ({c['reason']})" for c in failed) + ".")
-        else:
-            n = len(d["checks"])
-            passing.append(f"{d['label']} ({n} check{'s' if n != 1 else ''})")
-    if len(passing) == 1:
-        out.append(f"{passing[0].replace(' (', ' passes every design check that applies to it (', 1)}.")
-    elif passing:
-        out.append(f"{_join(passing)} pass every design check that applies to them.")
-    out.extend(failing)
-    if exact:
-        best = by_name[exact[0]["name"]]
-        if any(not c["passed"] for c in best["checks"]):
-            ok = [r for r in exact if all(c["passed"] for c in by_name[r["name"]]["checks"])]
-            if ok:
-                out.append(f"The lowest-force design, {best['label']}, fails a check; the lowest-force design that passes "
-                           f"all its checks is {ok[0]['label']} (+{fmt_db(ok[0]['above_best_db'])} dB).")
-            else:
-                out.append("Every design with the exact model fails at least one check.")
-    return out
-
-
-def compute(cmp, scenario_text: str) -> dict[str, Any]:
-    """Compute every design of the comparison (with the shared frequency grid, if given)."""
+    Each design's complete results are kept in ``design_results`` (design name ->
+    :class:`DesignResults`, not part of the comparison's ``results.json``)."""
     designs = []
+    full: dict[str, DesignResults] = {}
     for d in cmp.loaded:
         sc = d.scenario
         overridden = cmp.frequency is not None
         if overridden:
             sc = sc.model_copy(update={"frequency": cmp.frequency})
-        designs.append(_design_entry(d, sc, design_compute(sc, d.text), overridden))
+        full[sc.name] = design_compute(sc, d.text)
+        designs.append(_design_entry(d, sc, full[sc.name].to_data(), overridden))
     ranking = _ranking(designs)
     il = _insertion_loss(designs, cmp.reference_name)
-    conclusion = _conclusion(designs, ranking, il)
+    conclusion = prose_conclusion(designs, ranking, il)
     for d in designs:
         d.pop("_octaves")
-    return {
+    results = ComparisonResults.model_validate({
         "schema_version": RESULTS_SCHEMA_VERSION,
         "kind": "comparison",
         "scenario": {"name": cmp.name, "title": cmp.title, "sha256": sha256_text(scenario_text)},
@@ -305,4 +226,6 @@ def compute(cmp, scenario_text: str) -> dict[str, Any]:
         "ranking": ranking,
         "insertion_loss": il,
         "conclusion": conclusion,
-    }
+    })
+    results._design_results = full
+    return results

@@ -11,17 +11,17 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Annotated, Any, Literal, Optional
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, Field, PrivateAttr
 
 from reportgen import scenario as scn
-from reportgen.scenario import FrequencyGrid, ReportOptions, ScenarioError, _Strict
+from reportgen.scenario import FrequencyGrid, ReportOptions, ScenarioError, StrictModel
 
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,79}$"
 
 
-class DesignRef(_Strict):
+class DesignRef(StrictModel):
     """One design of the comparison: its scenario file and an optional short label."""
 
     file: str = Field(min_length=1, description="design scenario file, relative to the comparison file")
@@ -44,7 +44,7 @@ class LoadedDesign(BaseModel):
     text: str
 
 
-class Comparison(scn._Strict):
+class Comparison(scn.StrictModel):
     """A comparison of design scenarios (``kind: comparison``)."""
 
     schema_version: Literal[1] = Field(description="scenario schema version; this program reads 1")
@@ -55,9 +55,9 @@ class Comparison(scn._Strict):
     designs: list[Annotated[DesignRef, BeforeValidator(_ref)]] = Field(
         min_length=2, max_length=8,
         description="design scenario files (a path, or a mapping with file and label), relative to this file")
-    reference: Optional[str] = Field(
+    reference: str | None = Field(
         default=None, description="name of the design that insertion-loss differences refer to; default the first design")
-    frequency: Optional[FrequencyGrid] = Field(
+    frequency: FrequencyGrid | None = Field(
         default=None, description="frequency grid for every design (overrides each design's own frequency block)")
     report: ReportOptions = Field(default_factory=ReportOptions)
 

@@ -6,25 +6,33 @@ Every variant is re-validated as a normal design scenario and computed with
 ``reportgen.compute.compute(..., full=False)`` on the sweep's own frequency grid;
 the numbers are the design metrics of :mod:`reportgen.analysis.metrics`.
 
-Importing this package registers the kind with :mod:`reportgen.kinds`.
+:mod:`reportgen.kinds` registers the kind by dotted paths into this package;
+importing it imports nothing heavy.
 """
 
 from __future__ import annotations
 
-from reportgen import kinds
-from reportgen.sweep.schema import SweepScenario
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from reportgen.results import SweepResults
 
 
-def compute(model, scenario_text: str, *, workers=None, scheduler=None, progress: bool = True) -> dict:
+def compute(model, scenario_text: str, *, workers=None, scheduler=None, progress: bool = True) -> SweepResults:
     """Run the sweep; the sweep results contract (docs/results.md, "Sweep results")."""
+    from reportgen.results import SweepResults
     from reportgen.sweep.results import compute_sweep
 
-    return compute_sweep(model, scenario_text, workers=workers, scheduler=scheduler, progress=progress)
+    data = compute_sweep(model, scenario_text, workers=workers, scheduler=scheduler, progress=progress)
+    return SweepResults.model_validate(data)
 
 
-def render(model, results: dict, scenario_text: str, out) -> dict:
+def render(model, results, scenario_text: str, out) -> dict:
+    """Render a sweep report from its results (:class:`SweepResults` or their plain data)."""
     from reportgen.sweep.report import render_sweep
 
+    if not isinstance(results, dict):
+        results = results.to_data()
     return render_sweep(model, results, scenario_text, out)
 
 
@@ -33,5 +41,3 @@ def after_load(model, base_dir, located, file) -> None:
 
     _after_load(model, base_dir, located, file)
 
-
-kinds.register(kinds.Kind("sweep", SweepScenario, compute, render, after_load))

@@ -14,16 +14,15 @@ import contextlib
 import copy
 import itertools
 import math
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
 from reportgen import units
 from reportgen.analysis.metrics import METRICS
-from reportgen.scenario import Q, Scenario, ScenarioError, parse_yaml, sha256_text, validate
+from reportgen.scenario import Q, Scenario, ScenarioError, parse_yaml, sha256_text
 
 #: metric names collected for every design, whatever the sweep lists (cheap; all come from one compute)
 ALL_METRICS = [m for m in METRICS]
@@ -33,7 +32,6 @@ SPECTRA = ("integrated_force_exact_db", "insertion_loss_exact_db", "sdof_inserti
 CONSTRAINT_UNITS = {"resonance_range": "Hz", "rail_deflection": "m", "coincidence": "-", "rail_stress": "Pa",
                     "passage_near_resonance": "-"}
 _KIND_BY_UNIT = {k.si_unit: k for k in units.KINDS.values()}
-PENALTY = 1.0e3
 
 
 # --------------------------------------------------------------------------- paths
@@ -380,7 +378,7 @@ def single_threaded_blas():
     try:
         yield
     finally:
-        for (_, set_), n in zip(setters, old):
+        for (_, set_), n in zip(setters, old, strict=False):
             set_(n)
 
 
@@ -403,7 +401,7 @@ def _evaluate(task: dict) -> dict:
             msg = f"{'.'.join(map(str, e['loc']))}: {e['msg'].removeprefix('Value error, ')}"
         return {"error": f"invalid design: {msg}", "metrics": None}
     try:
-        r = compute(sc, "", full=False)
+        r = compute(sc, "", full=False).to_data()
     except Exception as exc:  # a physics failure of one design must not lose the sweep
         return {"error": f"computation failed: {type(exc).__name__}: {exc}", "metrics": None}
     met = r["metrics"]
@@ -439,7 +437,7 @@ def constraint_margins(sc, r) -> dict:
 
 def grid_points(axes: list[dict]) -> list[dict[str, float]]:
     """Full grid, first axis slowest (row-major over the axes in file order)."""
-    return [dict(zip([a["path"] for a in axes], combo)) for combo in itertools.product(*[a["values"] for a in axes])]
+    return [dict(zip([a["path"] for a in axes], combo, strict=False)) for combo in itertools.product(*[a["values"] for a in axes])]
 
 
 def _sample(index, values, res, plan) -> dict:
@@ -475,7 +473,7 @@ def run_sweep(model, runner) -> dict:
         pts = grid_points(plan.axes)
         res = runner([{"data": plan.variant(v), "spectra": True} for v in pts], "grid")
         out["grid"] = {"axes": plan.axes, "shape": [len(a["values"]) for a in plan.axes],
-                       "samples": [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(pts, res))]}
+                       "samples": [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(pts, res, strict=False))]}
 
     if sw.sensitivity:
         rows = []
@@ -504,9 +502,9 @@ def run_sweep(model, runner) -> dict:
         mc = sw.montecarlo
         x = draw_samples(plan.distributions, mc.samples, mc.seed)
         paths = [d["path"] for d in plan.distributions]
-        vals = [dict(zip(paths, (float(v) for v in row))) for row in x]
+        vals = [dict(zip(paths, (float(v) for v in row), strict=False)) for row in x]
         res = runner([{"data": plan.variant(v), "spectra": True} for v in vals], "Monte Carlo")
-        samples = [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(vals, res))]
+        samples = [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(vals, res, strict=False))]
         ok = [s for s in samples if s["error"] is None]
         stats = {}
         for m in ALL_METRICS:

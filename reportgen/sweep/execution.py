@@ -14,7 +14,7 @@ import os
 import signal
 import sys
 import time
-from typing import Callable, Optional
+from collections.abc import Callable
 
 from reportgen.sweep.engine import evaluate
 
@@ -41,7 +41,7 @@ def _progress(total: int, label: str):
 class Runner:
     """``runner(tasks, label) -> results`` (same order); use as a context manager."""
 
-    def __init__(self, workers: Optional[int] = None, scheduler: Optional[str] = None, progress: bool = True,
+    def __init__(self, workers: int | None = None, scheduler: str | None = None, progress: bool = True,
                  func: Callable = evaluate):
         self.scheduler = scheduler
         self.workers = workers or os.cpu_count() or 1
@@ -146,7 +146,7 @@ class Runner:
                 bar.close()
 
 
-def runner_for(model, *, workers: Optional[int] = None, scheduler: Optional[str] = None, progress: bool = True) -> Runner:
+def runner_for(model, *, workers: int | None = None, scheduler: str | None = None, progress: bool = True) -> Runner:
     """The runner a sweep file and the environment ask for (explicit arguments win)."""
     sched = scheduler or os.environ.get(ENV_SCHEDULER) or model.execution.scheduler
     env_w = os.environ.get(ENV_WORKERS)

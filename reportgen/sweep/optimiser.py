@@ -14,7 +14,9 @@ import math
 import numpy as np
 
 from reportgen.analysis.metrics import METRICS
-from reportgen.sweep.engine import PENALTY
+
+#: weight of one failed constrained check in the objective (the objective is ±metric + PENALTY x violation)
+PENALTY = 1.0e3
 
 
 def violation(res: dict, constraints: list[str]) -> float:
@@ -56,10 +58,10 @@ def optimise(plan, opt, runner) -> dict:
 
     def batch(func, population):  # scipy's map-like ``workers``: one runner batch per generation
         xs = [np.asarray(x, dtype=float) for x in population]
-        values = [dict(zip(paths, (float(c) for c in x))) for x in xs]
+        values = [dict(zip(paths, (float(c) for c in x), strict=False)) for x in xs]
         res = runner([{"data": plan.variant(v), "spectra": False} for v in values], f"optimiser generation {gen['n']}")
         objs = []
-        for v, r in zip(values, res):
+        for v, r in zip(values, res, strict=False):
             o = objective(r, opt.metric, sign, opt.constraints)
             history.append({"evaluation": len(history), "generation": gen["n"], "inputs": v, "objective": o,
                             "metric": (None if r.get("metrics") is None else r["metrics"].get(opt.metric)),
@@ -88,7 +90,7 @@ def optimise(plan, opt, runner) -> dict:
                     "metric": best["metric"], "objective": best["objective"], "feasible": best["feasible"],
                     "evaluation": best["evaluation"], "result": best["result"],
                     "at_bound": {p: (x <= lo + 1e-9 * max(abs(lo), 1)) and "low" or (x >= hi - 1e-9 * max(abs(hi), 1)) and "high" or None
-                                 for (p, x), (lo, hi) in zip(best["inputs"].items(), bounds)}},
+                                 for (p, x), (lo, hi) in zip(best["inputs"].items(), bounds, strict=False)}},
         "n_evaluations": len(history), "n_generations": gen["n"], "converged": bool(res.success),
         "message": str(res.message),
         "generations": generations,

@@ -9,14 +9,14 @@ wrong dimension is reported at its line in the sweep file.
 
 from __future__ import annotations
 
-from typing import Any, Literal, Optional, Union
+from typing import Any, Literal
 
 from pydantic import Field, PrivateAttr, model_validator
 
 from reportgen.analysis.metrics import METRICS
-from reportgen.scenario import FrequencyGrid, ReportOptions, _Strict
+from reportgen.scenario import FrequencyGrid, ReportOptions, StrictModel
 
-Value = Union[str, float, int]
+Value = str | float | int
 PATH_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z_][A-Za-z0-9_]*|[0-9]+))*$"
 
 
@@ -27,7 +27,7 @@ def _metric_names(names: list[str]) -> list[str]:
     return names
 
 
-class Axis(_Strict):
+class Axis(StrictModel):
     """One grid axis: a scenario quantity by dotted field path, from..to in ``points`` steps."""
 
     path: str = Field(pattern=PATH_PATTERN, description="dotted field path in the base scenario, e.g. track.support.resonance_frequency")
@@ -37,7 +37,7 @@ class Axis(_Strict):
     spacing: Literal["linear", "log"] = "linear"
 
 
-class Distribution(_Strict):
+class Distribution(StrictModel):
     """A Monte-Carlo distribution on one scenario quantity.
 
     normal / truncated_normal: ``mean`` (default: the base value) and ``sd`` (absolute)
@@ -50,13 +50,13 @@ class Distribution(_Strict):
 
     path: str = Field(pattern=PATH_PATTERN)
     distribution: Literal["normal", "lognormal", "uniform", "truncated_normal"]
-    mean: Optional[Value] = None
-    sd: Optional[Value] = None
-    relative_sd: Optional[float] = Field(default=None, gt=0, le=3)
-    low: Optional[Value] = None
-    high: Optional[Value] = None
-    relative_half_width: Optional[float] = Field(default=None, gt=0, lt=1)
-    truncate_sd: Optional[float] = Field(default=None, gt=0, le=10)
+    mean: Value | None = None
+    sd: Value | None = None
+    relative_sd: float | None = Field(default=None, gt=0, le=3)
+    low: Value | None = None
+    high: Value | None = None
+    relative_half_width: float | None = Field(default=None, gt=0, lt=1)
+    truncate_sd: float | None = Field(default=None, gt=0, le=10)
 
     @model_validator(mode="after")
     def _spread(self):
@@ -84,7 +84,7 @@ class Distribution(_Strict):
         return self
 
 
-class MonteCarlo(_Strict):
+class MonteCarlo(StrictModel):
     """Monte-Carlo uncertainty: all samples are drawn in the parent from ``seed``."""
 
     samples: int = Field(ge=2, le=100000)
@@ -92,17 +92,17 @@ class MonteCarlo(_Strict):
     distributions: list[Distribution] = Field(min_length=1)
 
 
-class Variable(_Strict):
+class Variable(StrictModel):
     path: str = Field(pattern=PATH_PATTERN)
     low: Value
     high: Value
 
 
-class Optimise(_Strict):
+class Optimise(StrictModel):
     """Constrained optimiser: differential evolution (fixed seed) with a penalty for failed design checks."""
 
     metric: str
-    goal: Optional[Literal["minimise", "maximise"]] = Field(default=None, description="default: the metric's better direction")
+    goal: Literal["minimise", "maximise"] | None = Field(default=None, description="default: the metric's better direction")
     variables: list[Variable] = Field(min_length=1, max_length=6)
     method: Literal["differential_evolution"] = "differential_evolution"
     seed: int = Field(default=1, ge=0)
@@ -121,11 +121,11 @@ class Optimise(_Strict):
         return self
 
 
-class SweepSection(_Strict):
-    set: dict[str, Optional[Value]] = Field(default_factory=dict, description="fields set (or removed with null) in the base for every variant")
+class SweepSection(StrictModel):
+    set: dict[str, Value | None] = Field(default_factory=dict, description="fields set (or removed with null) in the base for every variant")
     grid: list[Axis] = Field(default_factory=list, max_length=4)
-    montecarlo: Optional[MonteCarlo] = None
-    optimise: Optional[Optimise] = None
+    montecarlo: MonteCarlo | None = None
+    optimise: Optimise | None = None
     sensitivity: bool = Field(default=True, description="one-at-a-time low/high runs for the tornado chart")
 
     @model_validator(mode="after")
@@ -140,12 +140,12 @@ class SweepSection(_Strict):
         return self
 
 
-class Execution(_Strict):
-    scheduler: Optional[str] = Field(default=None, description="Dask scheduler address (tcp://host:8786); default: local process pool")
-    workers: Optional[int] = Field(default=None, ge=1, le=256, description="local worker processes; default: all cores")
+class Execution(StrictModel):
+    scheduler: str | None = Field(default=None, description="Dask scheduler address (tcp://host:8786); default: local process pool")
+    workers: int | None = Field(default=None, ge=1, le=256, description="local worker processes; default: all cores")
 
 
-class SweepScenario(_Strict):
+class SweepScenario(StrictModel):
     """A design sweep / Monte-Carlo / optimisation over a base design (``kind: sweep``)."""
 
     schema_version: Literal[1]
