@@ -62,10 +62,35 @@ def test_outputs_present(out):
     expected = {"report.html", "report.pdf", "results.json", "scenario.yaml", "data/summary.csv", "data/insertion_loss.csv"}
     expected |= {f"figures/{f}.svg" for f in figs} | {f"data/{f}.csv" for f in figs}
     expected |= {f"designs/{n}.yaml" for n in DESIGN_FILES}
+    expected |= {f"designs/{n}/results.json" for n in DESIGN_FILES}
     assert expected <= names
     assert (out / "scenario.yaml").read_bytes() == COMPARISON.read_bytes()
     for n, p in DESIGN_FILES.items():
         assert (out / "designs" / f"{n}.yaml").read_bytes() == p.read_bytes()
+
+
+def test_design_results_equal_reportgen_compute(out, tmp_path):
+    """designs/<name>/results.json is the design's complete results: the same bytes as
+    `reportgen compute` of the design file with the comparison's frequency grid written into it
+    (the only difference: scenario.sha256 is that of the design file as read by the comparison)."""
+    import yaml
+
+    grid = yaml.safe_load(COMPARISON.read_text(encoding="utf-8"))["frequency"]
+    for n, p in DESIGN_FILES.items():
+        data = yaml.safe_load(p.read_text(encoding="utf-8"))
+        data["frequency"] = grid
+        variant = tmp_path / f"{n}.yaml"
+        variant.write_text(yaml.safe_dump(data, sort_keys=False, allow_unicode=True), encoding="utf-8")
+        got = tmp_path / f"{n}.json"
+        proc = subprocess.run(_cmd("compute", str(variant), "-o", str(got)), cwd=ROOT, capture_output=True, text=True)
+        assert proc.returncode == 0, proc.stderr
+        written = (out / "designs" / n / "results.json").read_text(encoding="utf-8")
+        want = json.loads(got.read_text(encoding="utf-8"))
+        assert want["scenario"]["sha256"] == hashlib.sha256(variant.read_bytes()).hexdigest()
+        want["scenario"]["sha256"] = hashlib.sha256(p.read_bytes()).hexdigest()
+        assert written == json.dumps(want, indent=1, ensure_ascii=False, allow_nan=False) + "\n"
+        assert json.loads(written)["models"] == next(d for d in json.loads((out / "results.json").read_text())["designs"]
+                                                      if d["name"] == n)["models"]
 
 
 def test_byte_identical_rerun(rendered):

@@ -11,7 +11,9 @@ from typing import Any
 
 
 def render(model: Any, results: Any, scenario_text: str, out: Path) -> dict:
-    """Render a comparison from its typed results (:class:`reportgen.results.ComparisonResults`)."""
+    """Render a comparison from its typed results (:class:`reportgen.results.ComparisonResults`):
+    the report, and each design's complete ``results.json`` as ``designs/<name>/results.json``."""
     from reportgen.comparison.render import render_comparison
 
-    return render_comparison(model, results.to_data(), scenario_text, out)
+    designs = {name: r.to_json() for name, r in results.design_results.items()}
+    return render_comparison(model, results.to_data(), scenario_text, out, design_results=designs)

@@ -112,8 +112,12 @@ def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) 
     )
 
 
-def render_comparison(cmp, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
-    """Render every output of the comparison into ``out`` atomically. Returns a summary."""
+def render_comparison(cmp, results: dict, scenario_text: str, out: Path,
+                      design_results: dict[str, str] | None = None) -> dict[str, Any]:
+    """Render every output of the comparison into ``out`` atomically. Returns a summary.
+
+    ``design_results``: design name -> the text of its complete ``results.json``, written
+    as ``designs/<name>/results.json``."""
     figs = cfig.build_all(results)
     html = render_html(cmp, results, figs, scenario_text, for_pdf=False)
     pdf = base.render_pdf(render_html(cmp, results, figs, scenario_text, for_pdf=True))
@@ -127,6 +131,9 @@ def render_comparison(cmp, results: dict, scenario_text: str, out: Path) -> dict
         (tmp / "data" / "insertion_loss.csv").write_text(insertion_loss_csv(results), encoding="utf-8", newline="\n")
         for d in cmp.loaded:
             (tmp / "designs" / f"{d.scenario.name}.yaml").write_bytes(d.text.encode("utf-8"))
+        for name, text in (design_results or {}).items():
+            (tmp / "designs" / name).mkdir()
+            (tmp / "designs" / name / "results.json").write_text(text, encoding="utf-8", newline="\n")
         (tmp / "report.html").write_text(html, encoding="utf-8", newline="\n")
         (tmp / "report.pdf").write_bytes(pdf)
         (tmp / "results.json").write_text(base.results_json(results), encoding="utf-8", newline="\n")

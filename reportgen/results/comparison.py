@@ -5,7 +5,9 @@ mapping `file:` + optional `label:`), an optional shared `frequency:` grid that 
 every design (it must cover 10–175 Hz), and an optional `reference:` design name (default: the first
 design). `reportgen report` writes `report.html`, `report.pdf`, `results.json`, `figures/*.svg`,
 `data/*.csv` (every figure, plus `summary.csv` and `insertion_loss.csv`), `scenario.yaml` (the
-comparison as read), `designs/NAME.yaml` (each design as read). Every design is computed by the same code as its own design report.
+comparison as read), `designs/NAME.yaml` (each design as read) and `designs/NAME/results.json` (each
+design's complete results, the same file `reportgen compute` writes for that design with the
+comparison's grid). Every design is computed by the same code as its own design report.
 
 Insertion loss between designs A (reference) and B is the difference of the same band level:
 exact model IL_AB = 10 log10(Π_F,A/Π_F,B) (band averages of Π_F/S_q), SDOF model
