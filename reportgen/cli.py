@@ -12,6 +12,7 @@ import os
 import signal
 import sys
 from pathlib import Path
+from typing import Any
 
 # Small dense eigenproblems are slower, not faster, with several BLAS threads on a
 # shared 2-core machine, and one thread keeps every reduction in the same order.
@@ -23,7 +24,7 @@ from reportgen import __version__  # noqa: E402
 EXIT_BAD_INPUT = 2
 
 
-def _terminate(signum, frame):  # pragma: no cover - exercised by a subprocess test
+def _terminate(signum: int, frame: Any) -> None:  # pragma: no cover - exercised by a subprocess test
     raise KeyboardInterrupt
 
 
@@ -46,7 +47,7 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
-def _run(args) -> int:
+def _run(args: argparse.Namespace) -> int:
     from reportgen import scenario as scn
 
     if args.command == "schema":
@@ -96,7 +97,7 @@ def _is_output_error(err: BaseException) -> bool:
     return render is not None and isinstance(err, render.OutputError)
 
 
-def main(argv=None) -> int:
+def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``reportgen`` console script."""
     from reportgen.scenario import ScenarioError
 

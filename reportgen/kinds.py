@@ -56,7 +56,7 @@ class Kind:
     def compute(self) -> Callable[..., Any]:
         return resolve(self.compute_path)  # type: ignore[no-any-return]
 
-    def render(self, model: Any, results: Any, scenario_text: str, out: Path) -> dict:
+    def render(self, model: Any, results: Any, scenario_text: str, out: Path) -> dict[str, Any]:
         """Render typed ``results`` into ``out`` with the kind's renderer."""
         from reportgen.results import ResultsModel
 

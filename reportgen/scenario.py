@@ -62,7 +62,7 @@ class Q(BaseModel):
     si_unit: str
 
 
-def _quantity(kind: Kind, *, positive: bool = True):
+def _quantity(kind: Kind, *, positive: bool = True) -> Any:
     def parse(v: Any) -> Q:
         if isinstance(v, Q):
             return v
@@ -524,7 +524,7 @@ class Scenario(_Strict):
     report: ReportOptions = Field(default_factory=ReportOptions)
 
 
-def json_schema() -> dict:
+def json_schema() -> dict[str, Any]:
     """The JSON Schema of a scenario file of any kind (for editors)."""
     from typing import Union
 
@@ -533,7 +533,7 @@ def json_schema() -> dict:
     from reportgen import kinds
 
     models = [k.model for k in kinds.KINDS.values()]
-    union = models[0] if len(models) == 1 else Union[tuple(models)]  # noqa: UP007
+    union: Any = models[0] if len(models) == 1 else Union[tuple(models)]  # noqa: UP007
     schema = TypeAdapter(union).json_schema()
     schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
     schema["title"] = "reportgen scenario"
@@ -546,11 +546,11 @@ def json_schema() -> dict:
 class _Located:
     """Positions (1-based line, column) of every value and key in a YAML document."""
 
-    def __init__(self):
-        self.value: dict[tuple, tuple[int, int]] = {}
-        self.key: dict[tuple, tuple[int, int]] = {}
+    def __init__(self) -> None:
+        self.value: dict[tuple[Any, ...], tuple[int, int]] = {}
+        self.key: dict[tuple[Any, ...], tuple[int, int]] = {}
 
-    def lookup(self, loc: tuple, prefer_key: bool = False) -> tuple[int, int]:
+    def lookup(self, loc: tuple[Any, ...], prefer_key: bool = False) -> tuple[int, int]:
         loc = tuple(loc)
         while True:
             if prefer_key and loc in self.key:
@@ -562,7 +562,7 @@ class _Located:
             loc = loc[:-1]
 
 
-def _mark(node) -> tuple[int, int]:
+def _mark(node: yaml.Node) -> tuple[int, int]:
     return (node.start_mark.line + 1, node.start_mark.column + 1)
 
 
@@ -573,7 +573,7 @@ class _Budget:
         self.file, self.nodes = file, 0
         self.constructor = yaml.SafeLoader("")
 
-    def spend(self, node, depth: int) -> None:
+    def spend(self, node: yaml.Node, depth: int) -> None:
         self.nodes += 1
         if self.nodes > MAX_NODES:
             line, col = _mark(node)
@@ -585,14 +585,14 @@ class _Budget:
             raise ScenarioError(self.file, line, col, "", f"YAML nested too deeply: more than {MAX_DEPTH} levels")
 
 
-def _walk(node, path: tuple, located: _Located, file: str, budget: _Budget | None = None):
+def _walk(node: yaml.Node, path: tuple[Any, ...], located: _Located, file: str, budget: _Budget | None = None) -> Any:
     """Build plain Python data from a composed YAML node, recording positions."""
     if budget is None:
         budget = _Budget(file)
     budget.spend(node, len(path))
     located.value[path] = _mark(node)
     if isinstance(node, yaml.MappingNode):
-        out = {}
+        out: dict[str, Any] = {}
         for key_node, value_node in node.value:
             if not isinstance(key_node, yaml.ScalarNode) or key_node.tag != "tag:yaml.org,2002:str":
                 line, col = _mark(key_node)
@@ -620,7 +620,7 @@ _RANGE_HINTS = {
 }
 
 
-def _friendly(err: dict) -> str:
+def _friendly(err: Any) -> str:
     typ = err["type"]
     msg = err["msg"]
     inp = err.get("input")
@@ -634,7 +634,7 @@ def _friendly(err: dict) -> str:
     if typ == "missing":
         return "required field missing"
     if typ in ("value_error", "assertion_error"):
-        return msg.split(", ", 1)[1] if msg.startswith("Value error, ") else msg
+        return str(msg.split(", ", 1)[1] if msg.startswith("Value error, ") else msg)
     if typ == "model_type" or typ == "dict_type":
         return f"expected a mapping of fields, got {inp!r}"
     if typ == "list_type":
@@ -648,7 +648,7 @@ def _friendly(err: dict) -> str:
     return f"{m}, got {inp!r}"
 
 
-def parse_yaml(text: str, file: str = "<string>") -> tuple[dict, _Located]:
+def parse_yaml(text: str, file: str = "<string>") -> tuple[dict[str, Any], _Located]:
     """YAML text -> plain data and the position of every key and value."""
     if not text.strip():
         raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping (see `reportgen schema`)")
@@ -681,7 +681,7 @@ def parse_yaml(text: str, file: str = "<string>") -> tuple[dict, _Located]:
     return data, located
 
 
-def validate(model_cls, data: dict, located: _Located, file: str, prefix: tuple = ()):
+def validate(model_cls: Any, data: dict[str, Any], located: _Located, file: str, prefix: tuple[Any, ...] = ()) -> Any:
     """Validate plain data with a pydantic model; errors become one located ScenarioError.
 
     ``prefix`` is the path of ``data`` inside the document (for embedded blocks)."""
@@ -702,12 +702,7 @@ def validate(model_cls, data: dict, located: _Located, file: str, prefix: tuple 
         raise ScenarioError(file, line, col, path, _friendly(e)) from None
 
 
-#: Scenario kinds: ``kind:`` value -> pydantic model. Other kinds (comparison,
-#: sweep) register themselves here from their own modules (see reportgen.kinds).
-KIND_MODELS: dict[str, type] = {}
-
-
-def load_text(text: str, file: str = "<string>", base_dir: Path | None = None):
+def load_text(text: str, file: str = "<string>", base_dir: Path | None = None) -> Any:
     """Validate scenario ``text`` of any kind; raise :class:`ScenarioError` on any problem.
 
     ``base_dir`` is where paths inside the scenario (e.g. the designs of a

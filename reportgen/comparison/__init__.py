@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Any
 
 
-def render(model: Any, results: Any, scenario_text: str, out: Path) -> dict:
+def render(model: Any, results: Any, scenario_text: str, out: Path) -> dict[str, Any]:
     """Render a comparison from its typed results (:class:`reportgen.results.ComparisonResults`):
     the report, and each design's complete ``results.json`` as ``designs/<name>/results.json``."""
     from reportgen.comparison.render import render_comparison

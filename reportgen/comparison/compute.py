@@ -38,22 +38,22 @@ BANDS = [16.0, 31.5, 63.0, 125.0]
 OVERLAY_MODES = {0: "translation", 1: "rocking"}
 
 
-def _band_value(table: dict | None, key: str, nominal: float) -> float | None:
+def _band_value(table: dict[str, Any] | None, key: str, nominal: float) -> float | None:
     if not table or nominal not in table.get("nominal_hz", []):
         return None
     v = table[key][table["nominal_hz"].index(nominal)]
     return None if v is None else float(v)
 
 
-def _sub(a, b):
+def _sub(a: float | None, b: float | None) -> float | None:
     return None if a is None or b is None else float(a) - float(b)
 
 
-def _neg(a):
+def _neg(a: float | None) -> float | None:
     return None if a is None else -float(a)
 
 
-def _sdof_weighted_db(sc) -> float | None:
+def _sdof_weighted_db(sc: Any) -> float | None:
     """10 log10 of the band energy average of T_F^2 over 10-175 Hz, integrated analytically
     (the design's own damping model, eq. 2.47/2.49), as the SDOF octave bands are: a single
     number that does not depend on the frequency grid."""
@@ -61,7 +61,7 @@ def _sdof_weighted_db(sc) -> float | None:
     f0 = float(sdof_model.resonance_frequency(support_stiffness_per_area(sc), sc.track.mass_per_area_si))
     kind, _ = damping_on_grid(sc, np.array([lo]), f0)
 
-    def t_of_f(freq):
+    def t_of_f(freq: Any) -> Any:
         _, d = damping_on_grid(sc, np.asarray(freq, dtype=float), f0)
         return sdof_transmissibility(kind, freq, f0, d)
 
@@ -69,7 +69,7 @@ def _sdof_weighted_db(sc) -> float | None:
     return float(10.0 * np.log10(t2[0]))
 
 
-def _design_entry(d, sc, r: dict, overridden: bool) -> dict[str, Any]:
+def _design_entry(d: Any, sc: Any, r: dict[str, Any], overridden: bool) -> dict[str, Any]:
     der = r["derived"]
     has_exact = "integrated_force_exact_db" in r["spectra"]
     sdof_oct = r.get("bands", {}).get("octave")
@@ -119,10 +119,10 @@ def _design_entry(d, sc, r: dict, overridden: bool) -> dict[str, Any]:
     }
 
 
-def _ranking(designs: list[dict]) -> list[dict]:
+def _ranking(designs: list[dict[str, Any]]) -> list[dict[str, Any]]:
     exact = [d for d in designs if d["has_exact_model"] and d["summary"]["integrated_force_10_175_db"] is not None]
     rest = [d for d in designs if d not in exact and d["summary"]["sdof_transmissibility_10_175_db"] is not None]
-    out = []
+    out: list[dict[str, Any]] = []
     for basis, group, key, metric in (
         ("exact", exact, "integrated_force_10_175_db", "pi_f_10_175_db"),
         ("sdof", rest, "sdof_transmissibility_10_175_db", "sdof_transmissibility_10_175_db"),
@@ -135,13 +135,14 @@ def _ranking(designs: list[dict]) -> list[dict]:
     return out
 
 
-def _il_row(name, label, sdof, exact, sdof_w, exact_w) -> dict:
+def _il_row(name: str, label: str, sdof: list[Any], exact: list[Any] | None, sdof_w: float | None,
+            exact_w: float | None) -> dict[str, Any]:
     return {"name": name, "label": label, "sdof_db": sdof, "exact_db": exact,
             "sdof_minus_exact_db": [_sub(a, b) for a, b in zip(sdof, exact, strict=False)] if exact is not None else None,
             "sdof_10_175_db": sdof_w, "exact_10_175_db": exact_w, "sdof_minus_exact_10_175_db": _sub(sdof_w, exact_w)}
 
 
-def _insertion_loss(designs: list[dict], ref_name: str) -> dict[str, Any]:
+def _insertion_loss(designs: list[dict[str, Any]], ref_name: str) -> dict[str, Any]:
     ref = next(d for d in designs if d["name"] == ref_name)
     rs = ref["summary"]
     re_rigid = []
@@ -194,7 +195,7 @@ def _insertion_loss(designs: list[dict], ref_name: str) -> dict[str, Any]:
     }
 
 
-def compute(cmp, scenario_text: str) -> ComparisonResults:
+def compute(cmp: Any, scenario_text: str) -> ComparisonResults:
     """Compute every design of the comparison (with the shared frequency grid, if given).
 
     Each design's complete results are kept in ``design_results`` (design name ->

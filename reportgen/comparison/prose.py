@@ -27,7 +27,7 @@ def join(items: list[str]) -> str:
     return ", ".join(items[:-1]) + " and " + items[-1]
 
 
-def _ranking_sentences(exact: list[dict], sdof_only: list[dict], lo: float, hi: float) -> list[str]:
+def _ranking_sentences(exact: list[dict[str, Any]], sdof_only: list[dict[str, Any]], lo: float, hi: float) -> list[str]:
     out: list[str] = []
     if exact:
         best = exact[0]
@@ -48,7 +48,7 @@ def _ranking_sentences(exact: list[dict], sdof_only: list[dict], lo: float, hi: 
     return out
 
 
-def _sdof_sentence(designs: list[dict], has_exact: bool) -> list[str]:
+def _sdof_sentence(designs: list[dict[str, Any]], has_exact: bool) -> list[str]:
     sd = [(d["summary"]["sdof_transmissibility_10_175_db"], d) for d in designs
           if d["summary"]["sdof_transmissibility_10_175_db"] is not None]
     if len(sd) < 2:
@@ -63,7 +63,7 @@ def _sdof_sentence(designs: list[dict], has_exact: bool) -> list[str]:
     return ["By the SDOF model alone the order is " + join([f"{d['label']} ({fmt_db(v)} dB)" for v, d in order]) + "."]
 
 
-def _overestimate_sentence(il: dict) -> list[str]:
+def _overestimate_sentence(il: dict[str, Any]) -> list[str]:
     over = []
     for row in il["re_rigid"]:
         diffs = row["sdof_minus_exact_db"]
@@ -82,7 +82,7 @@ def _overestimate_sentence(il: dict) -> list[str]:
             + " compared with the exact model (§2.9: the simple model can overestimate the performance by over 10 dB)."]
 
 
-def _check_sentences(designs: list[dict], exact: list[dict]) -> list[str]:
+def _check_sentences(designs: list[dict[str, Any]], exact: list[dict[str, Any]]) -> list[str]:
     out: list[str] = []
     passing, failing = [], []
     for d in designs:

@@ -61,7 +61,7 @@ class Comparison(scn.StrictModel):
         default=None, description="frequency grid for every design (overrides each design's own frequency block)")
     report: ReportOptions = Field(default_factory=ReportOptions)
 
-    _loaded: list = PrivateAttr(default_factory=list)
+    _loaded: list[LoadedDesign] = PrivateAttr(default_factory=list)
 
     @property
     def loaded(self) -> list[LoadedDesign]:
@@ -83,7 +83,7 @@ def _display_path(file: str, base_dir: Path, entry: str) -> str:
     return os.path.normpath(str(target))
 
 
-def after_load(model: Comparison, base_dir: Path, located, file: str) -> None:
+def after_load(model: Comparison, base_dir: Path, located: Any, file: str) -> None:
     """Load every design; located errors at ``designs[i]`` for missing files, wrong kinds
     and duplicate names, and at ``reference`` for an unknown reference."""
     loaded: list[LoadedDesign] = []
@@ -122,9 +122,10 @@ def after_load(model: Comparison, base_dir: Path, located, file: str) -> None:
         line, col = located.lookup(("reference",))
         names = ", ".join(repr(n) for n in seen)
         raise ScenarioError(file, line, col, "reference", f"expected the name of one of the designs ({names}), got {model.reference!r}")
-    if model.frequency is not None and not (model.frequency.min.si <= 10.0 and model.frequency.max.si >= 175.0):
+    grid: Any = model.frequency
+    if grid is not None and not (grid.min.si <= 10.0 and grid.max.si >= 175.0):
         line, col = located.lookup(("frequency",))
         raise ScenarioError(file, line, col, "frequency",
                             "expected a grid covering 10-175 Hz (the band-weighted comparison of §2.11), "
-                            f"got {model.frequency.min.given} to {model.frequency.max.given}")
+                            f"got {grid.min.given} to {grid.max.given}")
     model._loaded = loaded

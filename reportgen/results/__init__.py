@@ -34,5 +34,5 @@ def results_schema() -> dict[str, Any]:
 
 def validate_results(data: dict[str, Any]) -> ResultsModel:
     """Validate plain results data (e.g. a parsed ``results.json``) with the model of its kind."""
-    model = {"comparison": ComparisonResults, "sweep": SweepResults}.get(data.get("kind", "design"), DesignResults)
-    return model.model_validate(data)
+    models: dict[str, type[ResultsModel]] = {"comparison": ComparisonResults, "sweep": SweepResults}
+    return models.get(data.get("kind", "design"), DesignResults).model_validate(data)

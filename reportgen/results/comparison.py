@@ -25,19 +25,8 @@ from typing import Any, Literal
 
 from pydantic import PrivateAttr
 
-from reportgen.results.base import (
-    Bool,
-    Check,
-    Int,
-    OptReal,
-    Real,
-    Reals,
-    ResultsModel,
-    ScenarioInfo,
-    Software,
-    Str,
-    required,
-)
+from reportgen.results import base as rb
+from reportgen.results.base import Bool, Int, OptReal, Real, Reals, ResultsModel, Str, required
 from reportgen.results.design import DesignResults
 
 
@@ -98,7 +87,7 @@ class DesignEntry(ResultsModel):
     metrics: dict[str, Any] = required(
         "the design's `metrics` (`reportgen.analysis.metrics.METRICS`, plus `failed_checks`)")
     summary: DesignSummary = required("single numbers")
-    checks: list[Check] = required("the design's checks")
+    checks: list[rb.Check] = required("the design's checks")
     spectra: DesignSpectra = required("spectra")
 
 
@@ -151,8 +140,8 @@ class ComparisonResults(ResultsModel):
 
     schema_version: Literal[1] = required("1")
     kind: Literal["comparison"] = required('`"comparison"`')
-    scenario: ScenarioInfo = required("the comparison file")
-    software: Software = required("as for a design")
+    scenario: rb.ScenarioInfo = required("the comparison file")
+    software: rb.Software = required("as for a design")
     frequency: SharedGrid | None = required("the shared grid; null if each design keeps its own")
     reference: Str = required("name of the reference design of `insertion_loss.re_reference`")
     designs: list[DesignEntry] = required("one entry per design, in the order of the file")

@@ -15,21 +15,8 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from reportgen.results.base import (
-    Bool,
-    Check,
-    Int,
-    OptReal,
-    Real,
-    Reals,
-    ResultsModel,
-    ScenarioInfo,
-    Software,
-    Str,
-    Table,
-    optional,
-    required,
-)
+from reportgen.results import base as rb
+from reportgen.results.base import Bool, Int, OptReal, Real, Reals, ResultsModel, Str, Table, optional, required
 
 
 class Input(ResultsModel):
@@ -240,7 +227,7 @@ class Passage(ResultsModel):
         "(within 1/3 octave)")
     resonance_hz: Real = required("f_os [Hz]")
     near_octaves: Real = required("distance counted as near the resonance [octaves]")
-    check: Check = required("the passage-frequency check")
+    check: rb.Check = required("the passage-frequency check")
     geometry: dict[str, Real] = required("`axle_spacing_m`, `neighbouring_truck_distance_m`, `car_length_m`, "
                                          "`truck_centres_m` [m]")
 
@@ -289,15 +276,15 @@ class DesignResults(ResultsModel):
     """`results.json` of a design report."""
 
     schema_version: Literal[1] = required("1")
-    scenario: ScenarioInfo = required("the scenario file")
-    software: Software = required("what computed the results")
+    scenario: rb.ScenarioInfo = required("the scenario file")
+    software: rb.Software = required("what computed the results")
     models: list[Str] = required('models computed, e.g. `["sdof"]`, `floating_slab`, `floating_ties`, `field`')
     inputs: list[Input] = required("every scenario quantity")
     derived: Derived = required("single numbers")
     spectra: Spectra = required("spectra on the frequency grid")
     sdof: Sdof = required("SDOF model detail")
     bands: Bands = required("band levels")
-    checks: list[Check] = required("design checks")
+    checks: list[rb.Check] = required("design checks")
     ties: Ties | None = optional("floating ties only")
     slab: Slab | None = optional("exact model detail (slab or ties)")
     excitation: Excitation | None = optional("with `scenario.excitation`")

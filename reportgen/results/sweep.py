@@ -17,19 +17,8 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from reportgen.results.base import (
-    Bool,
-    Int,
-    OptReal,
-    Real,
-    Reals,
-    ResultsModel,
-    ScenarioInfo,
-    Software,
-    Str,
-    optional,
-    required,
-)
+from reportgen.results import base as rb
+from reportgen.results.base import Bool, Int, OptReal, Real, Reals, ResultsModel, Str, optional, required
 
 
 class Constraint(ResultsModel):
@@ -155,8 +144,8 @@ class SweepResults(ResultsModel):
 
     schema_version: Literal[1] = required("1 (sweep results)")
     kind: Literal["sweep"] = required('`"sweep"`')
-    scenario: ScenarioInfo = required("the sweep file")
-    software: Software = required("as for a design report")
+    scenario: rb.ScenarioInfo = required("the sweep file")
+    software: rb.Software = required("as for a design report")
     frequency_hz: Reals = required(
         "the sweep's own frequency grid (`frequency:` of the sweep file) [Hz]; every spectrum below is on it")
     metrics: list[Str] = required("the metrics the sweep file asks for (the first is the primary one of the figures)")

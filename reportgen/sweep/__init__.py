@@ -12,13 +12,14 @@ importing it imports nothing heavy.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     from reportgen.results import SweepResults
 
 
-def compute(model, scenario_text: str, *, workers=None, scheduler=None, progress: bool = True) -> SweepResults:
+def compute(model: Any, scenario_text: str, *, workers: int | None = None, scheduler: str | None = None,
+            progress: bool = True) -> SweepResults:
     """Run the sweep; the sweep results contract (docs/results.md, "Sweep results")."""
     from reportgen.results import SweepResults
     from reportgen.sweep.results import compute_sweep
@@ -27,7 +28,7 @@ def compute(model, scenario_text: str, *, workers=None, scheduler=None, progress
     return SweepResults.model_validate(data)
 
 
-def render(model, results, scenario_text: str, out) -> dict:
+def render(model: Any, results: Any, scenario_text: str, out: Any) -> dict[str, Any]:
     """Render a sweep report from its results (:class:`SweepResults` or their plain data)."""
     from reportgen.sweep.report import render_sweep
 
@@ -36,7 +37,7 @@ def render(model, results, scenario_text: str, out) -> dict:
     return render_sweep(model, results, scenario_text, out)
 
 
-def after_load(model, base_dir, located, file) -> None:
+def after_load(model: Any, base_dir: Any, located: Any, file: str) -> None:
     from reportgen.sweep.engine import after_load as _after_load
 
     _after_load(model, base_dir, located, file)

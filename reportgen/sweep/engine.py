@@ -14,6 +14,7 @@ import contextlib
 import copy
 import itertools
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -37,11 +38,11 @@ _KIND_BY_UNIT = {k.si_unit: k for k in units.KINDS.values()}
 # --------------------------------------------------------------------------- paths
 
 
-def split_path(path: str) -> list:
+def split_path(path: str) -> list[Any]:
     return [int(t) if t.isdigit() else t for t in path.split(".")]
 
 
-def model_value(model, path: str):
+def model_value(model: Any, path: str) -> Any:
     """The validated value at a dotted path, or raise KeyError(reason)."""
     obj = model
     for tok in split_path(path):
@@ -58,10 +59,10 @@ def model_value(model, path: str):
     return obj
 
 
-def set_path(data: dict, path: str, value) -> None:
+def set_path(data: dict[str, Any], path: str, value: Any) -> None:
     """Set (or, with value None, remove) a dotted path in plain data, creating mappings."""
     toks = split_path(path)
-    obj = data
+    obj: Any = data
     for tok in toks[:-1]:
         if isinstance(tok, int):
             obj = obj[tok]
@@ -89,12 +90,12 @@ class Quantity:
     def dimensionless(self) -> bool:
         return self.si_unit == "1"
 
-    def text(self, value: float):
+    def text(self, value: float) -> float | str:
         """The value as scenario input: text with the SI unit, or a plain float."""
         v = float(value)
         return v if self.dimensionless else f"{v!r} {self.si_unit}"
 
-    def parse(self, given, where) -> float:
+    def parse(self, given: Any, where: tuple[Any, ...]) -> float:
         """A sweep-file value for this quantity -> SI; ScenarioError at ``where`` (file, line, col, path)."""
         file, line, col, p = where
         if self.dimensionless:
@@ -121,14 +122,14 @@ class Plan:
 
     base_file: str
     base_text: str
-    base_data: dict
-    frequency: dict
+    base_data: dict[str, Any]
+    frequency: dict[str, Any]
     quantities: dict[str, Quantity]
-    axes: list[dict] = field(default_factory=list)
-    distributions: list[dict] = field(default_factory=list)
-    variables: list[dict] = field(default_factory=list)
+    axes: list[dict[str, Any]] = field(default_factory=list)
+    distributions: list[dict[str, Any]] = field(default_factory=list)
+    variables: list[dict[str, Any]] = field(default_factory=list)
 
-    def variant(self, values: dict[str, float]) -> dict:
+    def variant(self, values: dict[str, float]) -> dict[str, Any]:
         """Plain scenario data of the base with ``values`` (path -> SI) substituted."""
         data = copy.deepcopy(self.base_data)
         for path, v in values.items():
@@ -136,12 +137,13 @@ class Plan:
         return data
 
 
-def _where(located, file, loc):
+def _where(located: Any, file: str, loc: tuple[Any, ...]) -> tuple[Any, ...]:
     line, col = located.lookup(loc)
     return (file, line, col, ".".join(str(p) for p in loc))
 
 
-def _resolve_quantity(plan_q: dict, base_model, path: str, located, file: str, loc) -> Quantity:
+def _resolve_quantity(plan_q: dict[str, Quantity], base_model: Any, path: str, located: Any, file: str,
+                      loc: tuple[Any, ...]) -> Quantity:
     if path in plan_q:
         return plan_q[path]
     line, col = located.lookup(loc)
@@ -159,7 +161,7 @@ def _resolve_quantity(plan_q: dict, base_model, path: str, located, file: str, l
     return q
 
 
-def _check_variant(plan: Plan, values: dict, located, file, loc) -> None:
+def _check_variant(plan: Plan, values: dict[str, Any], located: Any, file: str, loc: tuple[Any, ...]) -> None:
     """Validate one variant in the parent; a problem becomes a ScenarioError at ``loc`` of the sweep file."""
     try:
         Scenario.model_validate(plan.variant(values))
@@ -174,7 +176,7 @@ def _check_variant(plan: Plan, values: dict, located, file, loc) -> None:
         raise ScenarioError(file, line, col, ".".join(map(str, loc)), f"the variant with {shown} is not a valid design: {msg}") from None
 
 
-def after_load(model, base_dir: Path, located, file: str) -> None:
+def after_load(model: Any, base_dir: Path, located: Any, file: str) -> None:
     """Resolve the base scenario and every path and value of the sweep (located errors)."""
     from reportgen import scenario as scn
 
@@ -204,7 +206,7 @@ def after_load(model, base_dir: Path, located, file: str) -> None:
     try:
         base_valid = Scenario.model_validate(data)
     except Exception as exc:
-        e = exc.errors(include_url=False)[0] if hasattr(exc, "errors") else {"loc": (), "msg": str(exc)}
+        e: Any = exc.errors(include_url=False)[0] if hasattr(exc, "errors") else {"loc": (), "msg": str(exc)}
         raise ScenarioError(file, line, col, "sweep.set", f"the base with these settings is not a valid design: "
                             f"{'.'.join(map(str, e['loc']))}: {e['msg'].removeprefix('Value error, ')}") from None
     plan = Plan(base_file=model.base, base_text=raw, base_data=data, frequency=freq, quantities={})
@@ -218,10 +220,10 @@ def after_load(model, base_dir: Path, located, file: str) -> None:
             if not (lo > 0 and hi > 0):
                 ln, cl = located.lookup(("sweep", "grid", i, "spacing"))
                 raise ScenarioError(file, ln, cl, f"sweep.grid.{i}.spacing", "expected positive from/to for log spacing")
-            vals = np.geomspace(lo, hi, ax.points)
+            grid = np.geomspace(lo, hi, ax.points)
         else:
-            vals = np.linspace(lo, hi, ax.points)
-        vals = [float(v) for v in vals]
+            grid = np.linspace(lo, hi, ax.points)
+        vals = [float(v) for v in grid]
         vals[0], vals[-1] = lo, hi
         for end, key in ((lo, "from"), (hi, "to")):
             _check_variant(plan, {ax.path: end}, located, file, ("sweep", "grid", i, key))
@@ -253,12 +255,12 @@ def after_load(model, base_dir: Path, located, file: str) -> None:
     model._plan = plan
 
 
-def _resolve_distribution(q: Quantity, d, located, file, loc) -> dict:
-    def val(name):
+def _resolve_distribution(q: Quantity, d: Any, located: Any, file: str, loc: tuple[Any, ...]) -> dict[str, Any]:
+    def val(name: str) -> Any:
         given = getattr(d, name)
         return None if given is None else q.parse(given, _where(located, file, loc + (name,)))
 
-    def sd_of(name):  # absolute spread: same unit as the quantity
+    def sd_of(name: str) -> Any:  # absolute spread: same unit as the quantity
         given = getattr(d, name)
         return None if given is None else q.parse(given, _where(located, file, loc + (name,)))
 
@@ -293,7 +295,7 @@ def _resolve_distribution(q: Quantity, d, located, file, loc) -> dict:
 # --------------------------------------------------------------------------- distributions
 
 
-def ppf(dist: dict, u):
+def ppf(dist: dict[str, Any], u: Any) -> Any:
     """Inverse CDF of a resolved distribution at probabilities ``u`` (SI values)."""
     from scipy import stats
 
@@ -310,7 +312,7 @@ def ppf(dist: dict, u):
     return m + dist["sd"] * stats.truncnorm.ppf(u, a, b)
 
 
-def draw_samples(distributions: list[dict], n: int, seed: int) -> np.ndarray:
+def draw_samples(distributions: list[dict[str, Any]], n: int, seed: int) -> np.ndarray:
     """All Monte-Carlo inputs (n, n_dist) in SI, drawn in the parent from one SeedSequence.
 
     One uniform per sample and quantity (row-major, in the order of the file), mapped
@@ -323,7 +325,7 @@ def draw_samples(distributions: list[dict], n: int, seed: int) -> np.ndarray:
 # --------------------------------------------------------------------------- one design
 
 
-def _f(x):
+def _f(x: Any) -> Any:
     if x is None:
         return None
     if isinstance(x, (bool, np.bool_)):
@@ -334,10 +336,10 @@ def _f(x):
     return x if math.isfinite(x) else None
 
 
-_BLAS_SETTERS: list | None = None
+_BLAS_SETTERS: list[Any] | None = None
 
 
-def _blas_setters() -> list:
+def _blas_setters() -> list[Any]:
     """(get, set) thread-count functions of every OpenBLAS loaded by numpy/scipy (ctypes)."""
     global _BLAS_SETTERS
     if _BLAS_SETTERS is None:
@@ -365,7 +367,7 @@ def _blas_setters() -> list:
 
 
 @contextlib.contextmanager
-def single_threaded_blas():
+def single_threaded_blas() -> Iterator[None]:
     """Run with one BLAS thread (restored afterwards).
 
     Each design is small (42x42 eigenproblems): BLAS threads only fight the other
@@ -382,13 +384,13 @@ def single_threaded_blas():
             set_(n)
 
 
-def evaluate(task: dict) -> dict:
+def evaluate(task: dict[str, Any]) -> dict[str, Any]:
     """Validate and compute one design (full=False) with one BLAS thread; runs in a worker."""
     with single_threaded_blas():
         return _evaluate(task)
 
 
-def _evaluate(task: dict) -> dict:
+def _evaluate(task: dict[str, Any]) -> dict[str, Any]:
     from reportgen.compute import compute
 
     try:
@@ -413,7 +415,7 @@ def _evaluate(task: dict) -> dict:
     return out
 
 
-def constraint_margins(sc, r) -> dict:
+def constraint_margins(sc: Any, r: dict[str, Any]) -> dict[str, Any]:
     """Design checks as signed margins (>= 0 passes) where the check has a number."""
     from reportgen.analysis.sdof import RESONANCE_RANGE_HZ
 
@@ -435,19 +437,19 @@ def constraint_margins(sc, r) -> dict:
 # --------------------------------------------------------------------------- the sweep
 
 
-def grid_points(axes: list[dict]) -> list[dict[str, float]]:
+def grid_points(axes: list[dict[str, Any]]) -> list[dict[str, float]]:
     """Full grid, first axis slowest (row-major over the axes in file order)."""
     return [dict(zip([a["path"] for a in axes], combo, strict=False)) for combo in itertools.product(*[a["values"] for a in axes])]
 
 
-def _sample(index, values, res, plan) -> dict:
+def _sample(index: int, values: dict[str, float], res: dict[str, Any], plan: Plan) -> dict[str, Any]:
     row = {"index": index, "inputs": {p: _f(v) for p, v in values.items()},
            "inputs_given": {p: plan.quantities[p].text(v) for p, v in values.items()}}
     row.update(res)
     return row
 
 
-def _percentiles(values: list, qs=(5.0, 50.0, 95.0)):
+def _percentiles(values: list[Any], qs: tuple[float, ...] = (5.0, 50.0, 95.0)) -> Any:
     a = np.asarray([v for v in values if v is not None], dtype=float)
     if a.size == 0:
         return None
@@ -456,12 +458,12 @@ def _percentiles(values: list, qs=(5.0, 50.0, 95.0)):
             "n": int(a.shape[0])}
 
 
-def _listify(d):
+def _listify(d: Any) -> Any:
     return {k: ([float(x) for x in np.ravel(v)] if isinstance(v, np.ndarray) and np.ndim(v) else
                 (float(v) if isinstance(v, (float, np.floating)) else v)) for k, v in d.items()}
 
 
-def run_sweep(model, runner) -> dict:
+def run_sweep(model: Any, runner: Any) -> dict[str, Any]:
     """Every phase of the sweep through ``runner(tasks, label) -> results``; the results contract."""
     plan: Plan = model._plan
     sw = model.sweep

@@ -15,6 +15,7 @@ import signal
 import sys
 import time
 from collections.abc import Callable
+from typing import Any
 
 from reportgen.sweep.engine import evaluate
 
@@ -29,7 +30,7 @@ def _worker_signals() -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
-def _progress(total: int, label: str):
+def _progress(total: int, label: str) -> Any:
     from tqdm import tqdm
 
     tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
@@ -42,21 +43,20 @@ class Runner:
     """``runner(tasks, label) -> results`` (same order); use as a context manager."""
 
     def __init__(self, workers: int | None = None, scheduler: str | None = None, progress: bool = True,
-                 func: Callable = evaluate):
+                 func: Callable[[dict[str, Any]], dict[str, Any]] = evaluate):
         self.scheduler = scheduler
         self.workers = workers or os.cpu_count() or 1
         self.progress = progress
         self.func = func
-        self._pool = None
-        self._client = None
+        self._pool: Any = None
+        self._client: Any = None
         self.n_evaluated = 0
 
-    def __enter__(self):
+    def __enter__(self) -> Runner:
         return self
 
-    def __exit__(self, exc_type, exc, tb):
+    def __exit__(self, exc_type: Any, exc: Any, tb: Any) -> None:
         self.close(cancel=exc_type is not None)
-        return False
 
     def close(self, cancel: bool = False) -> None:
         if self._pool is not None:
@@ -77,10 +77,10 @@ class Runner:
             client, self._client = self._client, None
             client.close()
 
-    def _bar(self, n, label):
+    def _bar(self, n: int, label: str) -> Any:
         return _progress(n, label) if self.progress else None
 
-    def __call__(self, tasks: list, label: str = "designs") -> list:
+    def __call__(self, tasks: list[dict[str, Any]], label: str = "designs") -> list[Any]:
         if not tasks:
             return []
         self.n_evaluated += len(tasks)
@@ -100,13 +100,13 @@ class Runner:
             return out
         return self._local(tasks, label)
 
-    def _local(self, tasks, label):
+    def _local(self, tasks: list[dict[str, Any]], label: str) -> list[Any]:
         from concurrent.futures import ProcessPoolExecutor, as_completed
 
         if self._pool is None:
             self._pool = ProcessPoolExecutor(max_workers=self.workers, initializer=_worker_signals)
         futures = {self._pool.submit(self.func, t): i for i, t in enumerate(tasks)}
-        out = [None] * len(tasks)
+        out: list[Any] = [None] * len(tasks)
         bar = self._bar(len(tasks), label)
         try:
             for fut in as_completed(futures):
@@ -122,11 +122,11 @@ class Runner:
                 bar.close()
         return out
 
-    def _dask(self, tasks, label):
+    def _dask(self, tasks: list[dict[str, Any]], label: str) -> list[Any]:
         from dask.distributed import Client
 
         if self._client is None:
-            self._client = Client(self.scheduler, set_as_default=False)
+            self._client = Client(self.scheduler, set_as_default=False)  # type: ignore[no-untyped-call]
         futures = self._client.map(self.func, tasks, pure=False)
         bar = self._bar(len(tasks), label)
         try:
@@ -137,7 +137,7 @@ class Runner:
                 if bar is not None and now > done:
                     bar.update(now - done)
                 done = now
-            return self._client.gather(futures)  # in task order; raises a task's error
+            return list(self._client.gather(futures))  # in task order; raises a task's error
         except BaseException:
             self._client.cancel(futures)
             raise
@@ -146,7 +146,7 @@ class Runner:
                 bar.close()
 
 
-def runner_for(model, *, workers: int | None = None, scheduler: str | None = None, progress: bool = True) -> Runner:
+def runner_for(model: Any, *, workers: int | None = None, scheduler: str | None = None, progress: bool = True) -> Runner:
     """The runner a sweep file and the environment ask for (explicit arguments win)."""
     sched = scheduler or os.environ.get(ENV_SCHEDULER) or model.execution.scheduler
     env_w = os.environ.get(ENV_WORKERS)

@@ -10,6 +10,7 @@ Every evaluation is recorded (the path of iterates), with the best-so-far.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -19,7 +20,7 @@ from reportgen.analysis.metrics import METRICS
 PENALTY = 1.0e3
 
 
-def violation(res: dict, constraints: list[str]) -> float:
+def violation(res: dict[str, Any], constraints: list[str]) -> float:
     """0 if every constrained check passes; else the number of failed checks plus, for the
     resonance range, the distance outside 8-25 Hz / 8 Hz (so the search is pushed back)."""
     if res.get("error") is not None:
@@ -36,15 +37,15 @@ def violation(res: dict, constraints: list[str]) -> float:
     return v
 
 
-def objective(res: dict, metric: str, sign: float, constraints: list[str]) -> float:
+def objective(res: dict[str, Any], metric: str, sign: float, constraints: list[str]) -> float:
     viol = violation(res, constraints)
     val = None if res.get("metrics") is None else res["metrics"].get(metric)
     if val is None or not math.isfinite(viol):
         return 1.0e9
-    return sign * val + PENALTY * viol
+    return float(sign * val + PENALTY * viol)
 
 
-def optimise(plan, opt, runner) -> dict:
+def optimise(plan: Any, opt: Any, runner: Any) -> dict[str, Any]:
     from scipy.optimize import differential_evolution
 
     goal = opt.goal or ("minimise" if METRICS[opt.metric][2] == "lower" else "maximise")
@@ -52,11 +53,11 @@ def optimise(plan, opt, runner) -> dict:
     vars_ = plan.variables
     paths = [v["path"] for v in vars_]
     bounds = [(v["low"], v["high"]) for v in vars_]
-    history: list[dict] = []
-    generations: list[dict] = []
+    history: list[dict[str, Any]] = []
+    generations: list[dict[str, Any]] = []
     gen = {"n": 0}
 
-    def batch(func, population):  # scipy's map-like ``workers``: one runner batch per generation
+    def batch(func: Any, population: Any) -> list[float]:  # scipy's map-like ``workers``: one runner batch per generation
         xs = [np.asarray(x, dtype=float) for x in population]
         values = [dict(zip(paths, (float(c) for c in x), strict=False)) for x in xs]
         res = runner([{"data": plan.variant(v), "spectra": False} for v in values], f"optimiser generation {gen['n']}")
@@ -70,10 +71,10 @@ def optimise(plan, opt, runner) -> dict:
         gen["n"] += 1
         return objs
 
-    def not_called(x):  # pragma: no cover - every evaluation goes through ``batch``
+    def not_called(x: Any) -> float:  # pragma: no cover - every evaluation goes through ``batch``
         raise RuntimeError("evaluated in batches")
 
-    def callback(intermediate_result):
+    def callback(intermediate_result: Any) -> None:
         generations.append({"generation": len(generations), "x": [float(c) for c in intermediate_result.x],
                             "objective": float(intermediate_result.fun)})
 

@@ -13,13 +13,14 @@ from reportgen.scenario import sha256_text
 SWEEP_RESULTS_SCHEMA_VERSION = 1
 
 
-def sweep_frequency_hz(model) -> list[float]:
+def sweep_frequency_hz(model: Any) -> list[float]:
     g = model.frequency
     f = np.geomspace(g.min.si, g.max.si, g.points) if g.spacing == "log" else np.linspace(g.min.si, g.max.si, g.points)
     return [float(x) for x in f]
 
 
-def compute_sweep(model, scenario_text: str, *, workers=None, scheduler=None, progress: bool = True) -> dict[str, Any]:
+def compute_sweep(model: Any, scenario_text: str, *, workers: int | None = None, scheduler: str | None = None,
+                  progress: bool = True) -> dict[str, Any]:
     from reportgen.compute import software_versions
     from reportgen.sweep.engine import run_sweep
     from reportgen.sweep.execution import runner_for

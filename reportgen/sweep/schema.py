@@ -17,6 +17,8 @@ from reportgen.analysis.metrics import METRICS
 from reportgen.scenario import FrequencyGrid, ReportOptions, StrictModel
 
 Value = str | float | int
+Constraint = Literal["resonance_range", "rail_deflection", "coincidence", "rail_stress", "passage_near_resonance"]
+_DEFAULT_CONSTRAINTS: tuple[Constraint, ...] = ("resonance_range", "rail_deflection", "coincidence")
 PATH_PATTERN = r"^[A-Za-z_][A-Za-z0-9_]*(\.([A-Za-z_][A-Za-z0-9_]*|[0-9]+))*$"
 
 
@@ -59,7 +61,7 @@ class Distribution(StrictModel):
     truncate_sd: float | None = Field(default=None, gt=0, le=10)
 
     @model_validator(mode="after")
-    def _spread(self):
+    def _spread(self) -> Distribution:
         d = self.distribution
         if d in ("normal", "lognormal", "truncated_normal"):
             if (self.sd is None) == (self.relative_sd is None):
@@ -109,12 +111,12 @@ class Optimise(StrictModel):
     max_generations: int = Field(default=12, ge=1, le=1000)
     population: int = Field(default=6, ge=4, le=100, description="population size per variable (scipy popsize)")
     tolerance: float = Field(default=1e-3, gt=0)
-    constraints: list[Literal["resonance_range", "rail_deflection", "coincidence", "rail_stress", "passage_near_resonance"]] = Field(
-        default_factory=lambda: ["resonance_range", "rail_deflection", "coincidence"],
+    constraints: list[Constraint] = Field(
+        default_factory=lambda: list(_DEFAULT_CONSTRAINTS),
         description="design checks that must pass (checks the base design does not produce are ignored)")
 
     @model_validator(mode="after")
-    def _metric(self):
+    def _metric(self) -> Optimise:
         _metric_names([self.metric])
         if self.goal is None and METRICS[self.metric][2] not in ("lower", "higher"):
             raise ValueError(f"expected goal for metric {self.metric!r} (it has no better direction)")
@@ -129,7 +131,7 @@ class SweepSection(StrictModel):
     sensitivity: bool = Field(default=True, description="one-at-a-time low/high runs for the tornado chart")
 
     @model_validator(mode="after")
-    def _something(self):
+    def _something(self) -> SweepSection:
         if not self.grid and self.montecarlo is None and self.optimise is None:
             raise ValueError("expected at least one of grid, montecarlo, optimise")
         for k in self.set:
@@ -162,6 +164,6 @@ class SweepScenario(StrictModel):
     _plan: Any = PrivateAttr(default=None)
 
     @model_validator(mode="after")
-    def _metrics(self):
+    def _metrics(self) -> SweepScenario:
         _metric_names(self.metrics)
         return self
