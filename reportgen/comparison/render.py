@@ -9,7 +9,8 @@ Output::
     OUT/report.html, OUT/report.pdf, OUT/results.json
     OUT/figures/*.svg, OUT/data/*.csv (every figure and its data)
     OUT/data/summary.csv (the summary table), OUT/data/insertion_loss.csv
-    OUT/scenario.yaml (the comparison as read) and OUT/designs/NAME.yaml (each design as read)
+    OUT/scenario.yaml (the comparison as read), OUT/designs/NAME.yaml (each design as read)
+    and OUT/designs/NAME/results.json (each design's complete results)
 """
 
 from __future__ import annotations
@@ -111,10 +112,15 @@ def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) 
     )
 
 
-def render_comparison(cmp, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
-    """Render every output of the comparison into ``out`` atomically. Returns a summary."""
+def render_comparison(cmp, results: dict, scenario_text: str, out: Path,
+                      design_results: dict[str, str] | None = None) -> dict[str, Any]:
+    """Render every output of the comparison into ``out`` atomically. Returns a summary.
+
+    ``design_results``: design name -> the text of its complete ``results.json``, written
+    as ``designs/<name>/results.json``."""
     figs = cfig.build_all(results)
     data = {"summary.csv": summary_csv(results), "insertion_loss.csv": insertion_loss_csv(results)}
     copies = {f"designs/{d.scenario.name}.yaml": d.text for d in cmp.loaded}
+    copies.update({f"designs/{name}/results.json": text for name, text in (design_results or {}).items()})
     return pipeline.publish(out, render_html=lambda for_pdf: render_html(cmp, results, figs, scenario_text, for_pdf=for_pdf),
                             figures=figs, results=results, scenario_text=scenario_text, data=data, copies=copies)

@@ -10,14 +10,17 @@ Every evaluation is recorded (the path of iterates), with the best-so-far.
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
 from reportgen.analysis.metrics import METRICS
-from reportgen.sweep.engine import PENALTY
+
+#: weight of one failed constrained check in the objective (the objective is ±metric + PENALTY x violation)
+PENALTY = 1.0e3
 
 
-def violation(res: dict, constraints: list[str]) -> float:
+def violation(res: dict[str, Any], constraints: list[str]) -> float:
     """0 if every constrained check passes; else the number of failed checks plus, for the
     resonance range, the distance outside 8-25 Hz / 8 Hz (so the search is pushed back)."""
     if res.get("error") is not None:
@@ -34,15 +37,15 @@ def violation(res: dict, constraints: list[str]) -> float:
     return v
 
 
-def objective(res: dict, metric: str, sign: float, constraints: list[str]) -> float:
+def objective(res: dict[str, Any], metric: str, sign: float, constraints: list[str]) -> float:
     viol = violation(res, constraints)
     val = None if res.get("metrics") is None else res["metrics"].get(metric)
     if val is None or not math.isfinite(viol):
         return 1.0e9
-    return sign * val + PENALTY * viol
+    return float(sign * val + PENALTY * viol)
 
 
-def optimise(plan, opt, runner) -> dict:
+def optimise(plan: Any, opt: Any, runner: Any) -> dict[str, Any]:
     from scipy.optimize import differential_evolution
 
     goal = opt.goal or ("minimise" if METRICS[opt.metric][2] == "lower" else "maximise")
@@ -50,16 +53,16 @@ def optimise(plan, opt, runner) -> dict:
     vars_ = plan.variables
     paths = [v["path"] for v in vars_]
     bounds = [(v["low"], v["high"]) for v in vars_]
-    history: list[dict] = []
-    generations: list[dict] = []
+    history: list[dict[str, Any]] = []
+    generations: list[dict[str, Any]] = []
     gen = {"n": 0}
 
-    def batch(func, population):  # scipy's map-like ``workers``: one runner batch per generation
+    def batch(func: Any, population: Any) -> list[float]:  # scipy's map-like ``workers``: one runner batch per generation
         xs = [np.asarray(x, dtype=float) for x in population]
-        values = [dict(zip(paths, (float(c) for c in x))) for x in xs]
+        values = [dict(zip(paths, (float(c) for c in x), strict=False)) for x in xs]
         res = runner([{"data": plan.variant(v), "spectra": False} for v in values], f"optimiser generation {gen['n']}")
         objs = []
-        for v, r in zip(values, res):
+        for v, r in zip(values, res, strict=False):
             o = objective(r, opt.metric, sign, opt.constraints)
             history.append({"evaluation": len(history), "generation": gen["n"], "inputs": v, "objective": o,
                             "metric": (None if r.get("metrics") is None else r["metrics"].get(opt.metric)),
@@ -68,10 +71,10 @@ def optimise(plan, opt, runner) -> dict:
         gen["n"] += 1
         return objs
 
-    def not_called(x):  # pragma: no cover - every evaluation goes through ``batch``
+    def not_called(x: Any) -> float:  # pragma: no cover - every evaluation goes through ``batch``
         raise RuntimeError("evaluated in batches")
 
-    def callback(intermediate_result):
+    def callback(intermediate_result: Any) -> None:
         generations.append({"generation": len(generations), "x": [float(c) for c in intermediate_result.x],
                             "objective": float(intermediate_result.fun)})
 
@@ -88,7 +91,7 @@ def optimise(plan, opt, runner) -> dict:
                     "metric": best["metric"], "objective": best["objective"], "feasible": best["feasible"],
                     "evaluation": best["evaluation"], "result": best["result"],
                     "at_bound": {p: (x <= lo + 1e-9 * max(abs(lo), 1)) and "low" or (x >= hi - 1e-9 * max(abs(hi), 1)) and "high" or None
-                                 for (p, x), (lo, hi) in zip(best["inputs"].items(), bounds)}},
+                                 for (p, x), (lo, hi) in zip(best["inputs"].items(), bounds, strict=False)}},
         "n_evaluations": len(history), "n_generations": gen["n"], "converged": bool(res.success),
         "message": str(res.message),
         "generations": generations,
