@@ -118,7 +118,7 @@ def rendered():
     try:
         for name in FAST:
             sc, text = scn.load(ROOT / "scenarios" / f"{name}.yaml")
-            results = kinds.KINDS[sc.kind].compute(sc, text)
+            results = kinds.KINDS[sc.kind].compute(sc, text).to_data()
             figs = figmod.build_all(results)
             html[name] = render.render_html(sc, results, figs, text, for_pdf=False)
             data[name] = (results, figs)
