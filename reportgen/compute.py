@@ -19,7 +19,8 @@ from reportgen.analysis import sdof as sdof_analysis
 from reportgen.analysis import slab as slab_analysis
 from reportgen.analysis import static as static_analysis
 from reportgen.analysis import ties as ties_analysis
-from reportgen.analysis.common import scenario_inputs, as_list, frequency_grid
+from reportgen.analysis.common import as_list, frequency_grid, scenario_inputs
+from reportgen.analysis.parts import DesignParts, build_parts
 from reportgen.scenario import Scenario, sha256_text
 
 RESULTS_SCHEMA_VERSION = 1
@@ -42,13 +43,26 @@ def software_versions() -> dict[str, str]:
     return dict(_versions())
 
 
+def _full_model(parts: DesignParts, f: np.ndarray, sc: Scenario, full: bool) -> tuple[str, dict[str, Any]] | None:
+    """The full wavenumber-domain analysis of the design's track (None without a rail)."""
+    track = parts.track
+    if track is None:
+        return None
+    if track.system == "floating_ties":
+        return track.system, ties_analysis.compute_ties(track, f, sc.excitation)
+    return track.system, slab_analysis.compute_slab(track, f, sc.excitation, full=full)
+
+
 def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str, Any]:
     """Run every model the scenario describes and return the results contract.
 
-    ``full=False`` computes only what :func:`reportgen.analysis.metrics.design_metrics`
-    needs (for sweeps); the keys it fills mean the same as in a full run."""
+    The scenario is read once into typed parts (:func:`reportgen.analysis.parts.build_parts`);
+    the analyses take the parts. ``full=False`` computes only what
+    :func:`reportgen.analysis.metrics.design_metrics` needs (for sweeps); the keys it
+    fills mean the same as in a full run."""
     f = frequency_grid(sc)
-    s = sdof_analysis.compute_sdof(sc, f)
+    parts = build_parts(sc)
+    s = sdof_analysis.compute_sdof(parts, f, (sc.frequency.min.si, sc.frequency.max.si), sc.report.damping_family)
     models = ["sdof"]
     results: dict[str, Any] = {
         "schema_version": RESULTS_SCHEMA_VERSION,
@@ -63,34 +77,32 @@ def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str,
         "checks": list(s["checks"]),
     }
     f0 = results["derived"]["slab_resonance_hz"]
-    if sc.track.rail is not None:
-        if sc.track.system == "floating_ties":
-            sl = ties_analysis.compute_ties(sc, f)
-            models.append("floating_ties")
+    model = _full_model(parts, f, sc, full)
+    if model is not None:
+        name, sl = model
+        models.append(name)
+        if "ties" in sl:
             results["ties"] = sl["ties"]
-        else:
-            sl = slab_analysis.compute_slab(sc, f, full=full)
-            models.append("floating_slab")
         results["derived"].update(sl["derived"])
         results["spectra"].update(sl["spectra"])
         results["slab"] = sl["slab"]
         results["checks"].extend(sl["checks"])
         if sl.get("excitation"):
             results["excitation"] = sl["excitation"]
-    st = static_analysis.compute_static(sc, f0)
+    st = static_analysis.compute_static(parts, sc.train, sc.limits)
     if st is not None:
         results["static"] = st
         results["checks"].extend(st.pop("checks"))
         for key in ("max_rail_deflection_m", "max_rail_stress_pa", "mass_per_length_for_target_kg_per_m"):
             if key in st:
                 results["derived"][key] = st[key]
-    pas = passage_analysis.compute_passage(sc, f0)
+    pas = passage_analysis.compute_passage(sc.train, f0)
     if pas is not None:
         results["passage"] = pas
         results["derived"]["passage_frequencies_hz"] = [
             {k: p[k] for k in ("speed_m_per_s", "car", "truck_pair", "axle")} for p in pas["passbys"]]
         results["checks"].append(pas["check"])
-    fld = field_analysis.compute_field(sc, f0) if full else None
+    fld = field_analysis.compute_field(sc.field, f0) if full else None
     if fld is not None:
         results["field"] = fld
         models.append("field")

@@ -119,3 +119,25 @@ def test_excitation_velocity_source(case1):
     np.testing.assert_allclose(e["spectra"]["pi_f_over_phi_db"], expected, atol=1e-9)
     # the roughness table covers k = 2 pi f / S for lambda = 0.4 m .. 3.15 mm: f from S/0.4 m up
     assert e["covered_hz"][0] == pytest.approx(60 * FT / 0.4, rel=0.15)
+
+
+def test_design_checks():
+    # moved from tests/models/test_static_track.py with the checks (reportgen.analysis.checks)
+    from reportgen.analysis import checks
+
+    r = checks.rail_deflection(0.004, 0.005, "5 mm")
+    assert r.passed and r.id == "rail_deflection" and r.bound == 5.0  # mm
+    assert not checks.rail_stress(-2e8, 1.5e8, "150 MPa").passed
+    assert checks.resonance_range(8.0).passed
+    assert checks.resonance_range(25.0).passed
+    low = checks.resonance_range(7.9)
+    assert not low.passed and low.bound == 8.0 and "static-load" in low.reason
+    assert not checks.resonance_range(25.1).passed
+    # the results entry: exactly these keys, in this order
+    assert list(low.as_dict()) == ["id", "title", "value", "unit", "limit", "passed", "reason"]
+
+
+def test_every_check_entry_has_the_same_shape(case1, ties):
+    for res in (case1, ties):
+        for c in res["checks"]:
+            assert list(c) == ["id", "title", "value", "unit", "limit", "passed", "reason"], c["id"]

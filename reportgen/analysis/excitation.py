@@ -9,7 +9,7 @@ import numpy as np
 
 from reportgen.analysis.common import as_list
 from reportgen.models import bands, excitation
-from reportgen.scenario import Scenario
+from reportgen.scenario import Excitation
 
 
 def nullable(a) -> list:
@@ -17,36 +17,36 @@ def nullable(a) -> list:
     return [float(v) if np.isfinite(v) else None for v in np.asarray(a, dtype=float).ravel()]
 
 
-def roughness_table(sc: Scenario) -> tuple[np.ndarray, np.ndarray, str]:
+def roughness_table(block: Excitation) -> tuple[np.ndarray, np.ndarray, str]:
     """(wavelength [m], level [dB re 1 um], source text) of the scenario's roughness."""
-    r = sc.excitation.roughness
+    r = block.roughness
     if r.spectrum == "table":
         wl = np.array([row.wavelength.si for row in r.table])
         lv = np.array([row.level_db for row in r.table])
         src = "scenario table"
     else:
-        wl, lv = map(np.array, zip(*excitation.ISO3095_2013_RAIL_ROUGHNESS_LIMIT))
+        wl, lv = map(np.array, zip(*excitation.ISO3095_2013_RAIL_ROUGHNESS_LIMIT, strict=True))
         src = "ISO 3095:2013 rail roughness limit (values from a secondary source, see docs/errata.md E-X4)"
     if r.offset_db:
         src += f", {r.offset_db:+g} dB"
     return wl, lv + r.offset_db, src
 
 
-def compute_excitation(sc: Scenario, f: np.ndarray, rail_impedance: np.ndarray, pi_f_over_sq: np.ndarray,
+def compute_excitation(block: Excitation, f: np.ndarray, rail_impedance: np.ndarray, pi_f_over_sq: np.ndarray,
                        pi_f1_over_sq: np.ndarray, sdof_t: np.ndarray) -> dict[str, Any]:
     """Pi_F/Phi_r (Figs. 2.14/2.15) and, with the roughness, absolute spectra and band levels.
 
     ``pi_f_over_sq`` and ``pi_f1_over_sq`` [m^-2] are the exact integrated spectrum and its
     first-mode part; ``sdof_t`` the SDOF transmissibility on ``f``.
     """
-    e = sc.excitation
+    e = block
     speed = e.speed.si
     omega = 2 * np.pi * f
     mass = e.unsprung_mass_per_wheel.si if e.unsprung_mass_per_wheel is not None else np.inf
     zc = excitation.contact_impedance(rail_impedance, excitation.wheel_impedance(f, mass)) if np.isfinite(mass) else rail_impedance
     # S_q per rad/s per unit Phi_r (per rad/m): eq. 2.40 / 2.42, so Pi_F/Phi_r [N^2 s m^-5]
     sq_per_phi = omega**2 / speed * np.abs(zc) ** 2
-    wl, lv, src = roughness_table(sc)
+    wl, lv, src = roughness_table(e)
     sq = excitation.force_psd_from_roughness_levels(f, rail_impedance, speed, lv, wl, mass)  # N^2/Hz
     pi_abs = sq * pi_f_over_sq  # N^2/(m^2 Hz): pressure^2 x area per Hz
     sdof_abs = sq * sdof_t**2  # N^2/Hz (floor force of the SDOF model)

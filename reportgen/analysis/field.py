@@ -12,7 +12,7 @@ import numpy as np
 
 from reportgen.analysis.common import as_list
 from reportgen.models import field_nyc
-from reportgen.scenario import Scenario
+from reportgen.scenario import FieldData
 
 #: The 1/3-octave range of the field report's insertion-loss table (§3.4: 0.63 Hz
 #: up; Paolillo's data to 1600 Hz, §3.6).
@@ -28,9 +28,8 @@ ADOPTED_METHOD = "band"
 CLAIM_LOW_HZ, CLAIM_HIGH_HZ, CLAIM_RANGE_DB = 8.0, 25.0, (5.0, 10.0)
 
 
-def compute_field(sc: Scenario, f0_design: float) -> dict[str, Any] | None:
+def compute_field(fd: FieldData | None, f0_design: float) -> dict[str, Any] | None:
     """Analyse the scenario's ``field`` block; None if there is none."""
-    fd = sc.field
     if fd is None:
         return None
     f0 = fd.measured_resonance.si if fd.measured_resonance is not None else f0_design
@@ -83,7 +82,7 @@ def compute_field(sc: Scenario, f0_design: float) -> dict[str, Any] | None:
         out["bands"] = {"nominal_hz": as_list(b.nominal), "center_hz": as_list(b.center), "lower_hz": as_list(b.lower),
                         "upper_hz": as_list(b.upper), "curves": curves}
     out["claims"] = _claims(out, f0, fd)
-    out["stiffness_readings"] = stiffness_readings(sc)
+    out["stiffness_readings"] = stiffness_readings(fd)
     if fd.slab_length is not None and fd.train_length is not None:
         out["slab_to_train_length"] = fd.slab_length.si / fd.train_length.si
     return out
@@ -132,11 +131,11 @@ def _claims(out: dict, f0: float, fd) -> list[dict[str, Any]]:
     return claims
 
 
-def stiffness_readings(sc: Scenario) -> list[dict[str, Any]] | None:
+def stiffness_readings(fd: FieldData | None) -> list[dict[str, Any]] | None:
     """§3.2 '2.5e7 lbf/ft/foot of slab' under each reading, against plausible slab masses."""
-    if sc.field is None or sc.field.measured_resonance is None:
+    if fd is None or fd.measured_resonance is None:
         return None
-    f0 = sc.field.measured_resonance.si
+    f0 = fd.measured_resonance.si
     rows = []
     for reading, text in (("as_printed", "2.5e7 lbf/ft per foot of slab (as printed)"),
                           ("lbf_per_in", "2.5e7 lbf/in per foot of slab"),

@@ -4,46 +4,36 @@ from __future__ import annotations
 
 from typing import Any
 
+from reportgen.analysis import checks
 from reportgen.models import passage
-from reportgen.scenario import Scenario
+from reportgen.scenario import Train
 
 #: Half-width of the "near the resonance" window [octaves]: one third of an
 #: octave either side, the resolution of the 1/3-octave spectra of Fig. 3.13.
 NEAR_OCTAVES = 1.0 / 3.0
 
 
-def compute_passage(sc: Scenario, resonance_hz: float, resonance_label: str = "slab resonance") -> dict[str, Any] | None:
+def compute_passage(train: Train | None, resonance_hz: float, resonance_label: str = "slab resonance") -> dict[str, Any] | None:
     """Passage frequencies (car, neighbouring-truck pair, axle) for each passby speed,
     each flagged when within 1/3 octave of the resonance. None if the scenario has no
     train or no speeds."""
-    t = sc.train
+    t = train
     if t is None or not t.speeds:
         return None
     rows = []
     for v in t.speeds:
         pf = passage.passage_frequencies(v.si, t.axle_spacing.si, t.neighbouring_truck_distance_si, t.car_length.si)
         entry = {"speed_m_per_s": float(v.si), "speed_given": v.given}
-        near = []
         for key, name in (("car", "car"), ("truck_pair", "near_truck_pair"), ("axle", "wheel")):
-            f = float(pf[name])
-            entry[key] = f
-            d = float(passage.octave_distance(f, resonance_hz))
-            entry[f"{key}_octaves_from_resonance"] = d
-            if abs(d) <= NEAR_OCTAVES:
-                near.append(key)
+            entry[key] = float(pf[name])
+            entry[f"{key}_octaves_from_resonance"] = float(passage.octave_distance(entry[key], resonance_hz))
+        flags = passage.flag_near_resonance({k: entry[k] for k in ("car", "truck_pair", "axle")}, resonance_hz, NEAR_OCTAVES)
+        near = [k for k, flagged in flags.items() if flagged]
         entry["near_resonance"] = near
         rows.append(entry)
     flagged = [(r["speed_given"], k) for r in rows for k in r["near_resonance"]]
-    ok = not flagged
-    check = {
-        "id": "passage_near_resonance",
-        "title": "Static-load passage frequencies clear of the resonance (§3.7, §4)",
-        "value": float(min(abs(r[f"{k}_octaves_from_resonance"]) for r in rows for k in ("car", "truck_pair", "axle"))),
-        "unit": "octaves", "limit": f"> {NEAR_OCTAVES:.2f} octave from {resonance_hz:.3g} Hz",
-        "passed": ok,
-        "reason": ("no car, truck-pair or axle passage frequency within 1/3 octave of the " + resonance_label if ok else
-                   "; ".join(f"{k.replace('_', '-')} passage at {s} lies within 1/3 octave of the {resonance_label}" for s, k in flagged)),
-    }
+    distance = min(abs(r[f"{k}_octaves_from_resonance"]) for r in rows for k in ("car", "truck_pair", "axle"))
+    check = checks.passage_near_resonance(distance, flagged, resonance_hz, NEAR_OCTAVES, resonance_label).as_dict()
     return {"passbys": rows, "resonance_hz": resonance_hz, "near_octaves": NEAR_OCTAVES, "check": check,
             "geometry": {"axle_spacing_m": t.axle_spacing.si, "neighbouring_truck_distance_m": t.neighbouring_truck_distance_si,
                          "car_length_m": t.car_length.si, "truck_centres_m": t.truck_centres_si}}

@@ -10,12 +10,14 @@ from typing import Any
 
 import numpy as np
 
+from reportgen.analysis import checks
 from reportgen.analysis.common import as_list
-from reportgen.analysis.params import rail_parameters, slab_parameters
-from reportgen.models import bands, rail as rail_model, slab_1975, slab_exact, strip_modes
+from reportgen.models import bands, slab_1975, slab_exact, strip_modes
+from reportgen.models import rail as rail_model
 from reportgen.models.parameters import RailParameters, SlabParameters
 from reportgen.models.sdof import transmissibility_solid
-from reportgen.scenario import Scenario
+from reportgen.models.track import TrackAssembly
+from reportgen.scenario import Excitation
 
 #: Characteristic impedance of air at 20 °C, 1 atm [kg/(m^2 s)] (rho0 = 1.204 kg/m^3,
 #: c0 = 343.2 m/s; e.g. Kinsler & Frey, Fundamentals of Acoustics, table A10).
@@ -71,57 +73,126 @@ def mode_contributions(f: np.ndarray, per_mode: np.ndarray, total: np.ndarray) -
     }
 
 
-def exact_spectra(rail: RailParameters, slab: SlabParameters, f: np.ndarray, modes=None) -> dict[str, np.ndarray]:
-    """Exact Pi_F/S_q (total, per mode) and the rigid-mounting reference on the grid ``f`` [m^-2]."""
-    res = slab_exact.integrated_force_spectrum(rail, slab, f, n_elements=N_ELEMENTS, modes=modes)
-    ref = rail_model.rigid_base_integrated_force_spectrum(rail, slab.width, f)
+def exact_spectra(track: TrackAssembly, f: np.ndarray, modes=None) -> dict[str, np.ndarray]:
+    """Exact Pi_F/S_q (total, per mode) of the track and of its reference track on the grid ``f`` [m^-2]."""
+    res = slab_exact.track_force_spectrum(track, f, n_elements=N_ELEMENTS, modes=modes)
+    ref = slab_exact.track_force_spectrum(track.reference(), f).total
     return {"total": res.total, "per_mode": res.per_mode, "rigid": ref}
 
 
-def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str, Any]:
+def weighted_and_octaves(f: np.ndarray, total: np.ndarray, rigid: np.ndarray,
+                         extra: dict[str, np.ndarray] | None = None) -> tuple[dict[str, float], dict[str, Any]]:
+    """Band average 10-175 Hz (§2.11) and octave bands of the exact and rigid-mount Pi_F/S_q
+    (dB), with the insertion loss; ``extra`` spectra [m^-2] are added to the octave table as dB."""
+    lo, hi = WEIGHTED_RANGE_HZ
+    weighted = {}
+    if f[0] <= lo and f[-1] >= hi:
+        weighted = {"exact_db": 10 * np.log10(band_weighted(f, total, lo, hi)),
+                    "rigid_db": 10 * np.log10(band_weighted(f, rigid, lo, hi))}
+        weighted["insertion_loss_db"] = weighted["rigid_db"] - weighted["exact_db"]
+    extra = extra or {}
+    octs = octave_table(f, {"exact": total, "rigid": rigid, **extra}, float(f[0]), float(f[-1]), 1)
+    for name in extra:
+        octs[name] = as_list(db10(octs.pop(name)))
+    octs["exact_db"] = as_list(db10(octs.pop("exact")))
+    octs["insertion_loss_db"] = as_list(db10(octs.pop("rigid")) - np.array(octs["exact_db"]))
+    return weighted, octs
+
+
+def coincidences(rail: RailParameters, slab: SlabParameters, f: np.ndarray) -> tuple[np.ndarray, list[float]]:
+    """Exact rail/first-mode coincidences up to the top of ``f`` [Hz] (eq. C.16) and those inside ``f``."""
+    coinc = slab_exact.coincidence_frequencies(rail, slab, float(f[-1]), n_elements=N_ELEMENTS, mode=0)
+    return coinc, [c for c in coinc if f[0] <= c <= f[-1]]
+
+
+def compute_slab(track: TrackAssembly, f: np.ndarray, excitation: Excitation | None = None, *,
+                 full: bool = True) -> dict[str, Any]:
     """Everything the full floating-slab report shows.
 
     With ``full=False`` only what the design metrics need (exact Pi_F on ``f``, the
     rigid-mounting reference, band tables, coincidence check), for sweeps."""
     if not full:
-        return _compute_slab_metrics(sc, f)
-    rail, slab = rail_parameters(sc), slab_parameters(sc)
-    omega = 2 * np.pi * f
+        return _compute_slab_metrics(track, f)
+    rail, slab = track.kernel()
     p = slab_1975.derived_parameters(rail, slab)
-    f_max = float(f[-1])
     sm = strip_modes.StripModes(slab, n_elements=N_ELEMENTS)
-    m0 = sm.solve(0.0)
-    psi0 = m0.psi_y0[0]
+    psi0 = sm.solve(0.0).psi_y0[0]
+    ex = _exact(track, f)
+    approx = _approximations(rail, slab, f, psi0, p)
+    coinc, in_range = coincidences(rail, slab, f)
+    coinc_rock = slab_exact.coincidence_frequencies(rail, slab, float(f[-1]), n_elements=N_ELEMENTS, mode=1)
+    weighted, octs = weighted_and_octaves(f, ex["total"], ex["rigid"], {
+        "light_damping_1975_db": np.maximum(approx["light_total"], 1e-300),
+        "nonresonant_1975_db": approx["nonres_239"], "nonresonant_chained_db": approx["nonres_chained"]})
+    thirds = octave_table(f, {"exact": ex["total"]}, float(f[0]), float(f[-1]), 3)
+    thirds["exact_db"] = as_list(db10(thirds.pop("exact")))
+    derived = {**_derived(rail, slab, f, p, sm, psi0, coinc, coinc_rock, approx), **_weighted_peak(f, ex["total"], weighted)}
+    exc = None
+    if excitation is not None:
+        from reportgen.analysis.excitation import compute_excitation
 
-    # --- exact model, once, on the scenario grid united with a 2.5 Hz grid above 100 Hz
-    # (the 5 Hz bands of Figs. 2.12/2.13 need two points per band where the log grid is coarser)
+        exc = compute_excitation(excitation, f, ex["z_exact"], ex["total"], ex["per_mode"][0], approx["t_sdof"])
+    return {
+        "excitation": exc,
+        "derived": derived,
+        "spectra": _spectra(f, slab, ex, approx),
+        "slab": {
+            **mode_contributions(f, ex["per_mode"], ex["total"]),
+            "dispersion": _dispersion(rail, slab, float(f[-1])),
+            "mode_shapes": _mode_shapes(sm, slab),
+            "transmissibility": _transmissibility(rail, slab, p.omega_os),
+            "bands_5hz": _bands_5hz(ex, rail, slab, float(f[-1])),
+            "octave_bands": octs,
+            "third_octave_bands": thirds,
+            "weighted_10_175": weighted,
+            "coincidence_in_range_hz": as_list(in_range),
+        },
+        "checks": [checks.coincidence(float(f[0]), float(f[-1]), in_range, coinc_rock).as_dict()],
+    }
+
+
+def _exact(track: TrackAssembly, f: np.ndarray) -> dict[str, Any]:
+    """The exact model, once, on the scenario grid united with a 2.5 Hz grid above 100 Hz (the 5 Hz
+    bands of Figs. 2.12/2.13 need two points per band where the log grid is coarser), and the rail
+    receptance; the cross-mode table is built once for both."""
+    f_max = float(f[-1])
     fb_max = min(f_max, 500.0)
     f_lin = np.arange(100.0, fb_max + 1e-9, 2.5)
     fu = np.union1d(f, f_lin[(f_lin > f[0]) & (f_lin < f_max)])
-    ex = exact_spectra(rail, slab, fu)
+    modes = slab_exact.track_modes(track, f_max, n_elements=N_ELEMENTS)
+    ex = exact_spectra(track, fu, modes)
     on_f = np.searchsorted(fu, f)
-    total, per_mode, rigid = ex["total"][on_f], ex["per_mode"][:, on_f], ex["rigid"][on_f]
-    receptance = slab_exact.rail_receptance(rail, slab, f, n_elements=N_ELEMENTS)
-    z_exact = 1.0 / (-1j * omega * receptance)
-    rec_rigid = rail_model.point_receptance(rail, omega)
+    receptance = slab_exact.track_receptance(track, f, n_elements=N_ELEMENTS, modes=modes)
+    return {"fu": fu, "fb_max": fb_max, "total_u": ex["total"], "per_mode_u": ex["per_mode"],
+            "total": ex["total"][on_f], "per_mode": ex["per_mode"][:, on_f], "rigid": ex["rigid"][on_f],
+            "receptance": receptance, "z_exact": 1.0 / (-1j * (2 * np.pi * f) * receptance),
+            "receptance_rigid": slab_exact.track_receptance(track.reference(), f)}
 
-    # --- 1975 approximations as published (with the repairs in docs/errata.md)
+
+def _approximations(rail: RailParameters, slab: SlabParameters, f: np.ndarray, psi0: np.ndarray, p) -> dict[str, Any]:
+    """The 1975 approximations as published (with the repairs in docs/errata.md), on ``f``."""
+    omega = 2 * np.pi * f
     light1 = slab_1975.integrated_spectrum_light_damping(omega, rail, slab, n=1, psi=1.0)
     light_elastic = [slab_1975.integrated_spectrum_light_damping(omega, rail, slab, n=n, psi=float(psi0[n]))
                      for n in (2, 3, 4)]
-    light_total = light1 + sum(light_elastic)
-    nonres_239 = slab_1975.nonresonant_integrated_spectrum_eq_2_39(omega, rail, slab)
-    nonres_239_printed = slab_1975.nonresonant_integrated_spectrum_eq_2_39_as_printed(omega, rail, slab)
-    nonres_chained = slab_1975.nonresonant_integrated_spectrum_chained(omega, rail, slab)
-    eq_2_54 = slab_1975.nonresonant_integrated_spectrum_eq_2_54(omega, rail, slab)
-    nonres_ok = slab_1975.nonresonant_valid(omega, rail, slab)
-    light_ratio = slab_1975.damping_to_coupling_ratio(rail, slab)
-    z_218 = slab_1975.rail_impedance_first_mode(omega, rail, slab)
-    z_218_printed = slab_1975.rail_impedance_first_mode_as_printed(omega, rail, slab)
-    t_2_53 = slab_1975.first_mode_zero_wavenumber_transmissibility(omega, rail, slab)
-    t_sdof = transmissibility_solid(f, p.omega_os / (2 * np.pi), slab.support_loss_factor)
+    return {
+        "light1": light1,
+        "light_total": light1 + sum(light_elastic),
+        "nonres_239": slab_1975.nonresonant_integrated_spectrum_eq_2_39(omega, rail, slab),
+        "nonres_239_printed": slab_1975.nonresonant_integrated_spectrum_eq_2_39_as_printed(omega, rail, slab),
+        "nonres_chained": slab_1975.nonresonant_integrated_spectrum_chained(omega, rail, slab),
+        "eq_2_54": slab_1975.nonresonant_integrated_spectrum_eq_2_54(omega, rail, slab),
+        "nonres_ok": slab_1975.nonresonant_valid(omega, rail, slab),
+        "light_ratio": slab_1975.damping_to_coupling_ratio(rail, slab),
+        "z_218": slab_1975.rail_impedance_first_mode(omega, rail, slab),
+        "z_218_printed": slab_1975.rail_impedance_first_mode_as_printed(omega, rail, slab),
+        "t_2_53": slab_1975.first_mode_zero_wavenumber_transmissibility(omega, rail, slab),
+        "t_sdof": transmissibility_solid(f, p.omega_os / (2 * np.pi), slab.support_loss_factor),
+    }
 
-    # --- dispersion (Figs. 2.2, 2.3, 2.7) on kx up to where the rail curve reaches 1.2 f_max
+
+def _dispersion(rail: RailParameters, slab: SlabParameters, f_max: float) -> dict[str, Any]:
+    """Dispersion (Figs. 2.2, 2.3, 2.7) on kx up to where the rail curve reaches 1.2 f_max."""
     w_top = 2 * np.pi * 1.2 * f_max
     k_top = float(((rail.mass_per_length * w_top**2 - rail.fastener_stiffness) / rail.bending_stiffness) ** 0.25)
     kx = np.linspace(0.0, k_top, 241)
@@ -129,12 +200,24 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
     slab_approx = []
     for n in (1, 2, 3, 4):
         g4 = slab_1975.slab_cross_wavenumber(kx, n, slab.width) ** 4
-        slab_approx.append(np.sqrt(np.maximum(slab.bending_stiffness * (kx**4 + g4) + slab.support_stiffness, 0) / slab.mass_per_area))
+        slab_approx.append(np.sqrt(np.maximum(slab.bending_stiffness * (kx**4 + g4) + slab.support_stiffness, 0)
+                                   / slab.mass_per_area))
     # the rail curve for three fastener stiffnesses (Fig. 2.2): x 1/4, x 1, x 4
-    rail_family = [{"factor": fac, "omega": as_list(np.sqrt((rail.bending_stiffness * kx**4 + fac * rail.fastener_stiffness) / rail.mass_per_length))}
-                   for fac in (0.25, 1.0, 4.0)]
+    rail_family = [(fac, rail_model.dispersion_frequency(
+        RailParameters(rail.mass_per_length, rail.bending_stiffness, fac * rail.fastener_stiffness,
+                       rail.fastener_loss_factor), kx)) for fac in (0.25, 1.0, 4.0)]
+    return {
+        "kx_per_m": as_list(kx),
+        "coupled_hz": [as_list(disp.coupled[:, j] / (2 * np.pi)) for j in range(min(8, disp.coupled.shape[1]))],
+        "rail_hz": as_list(disp.rail / (2 * np.pi)),
+        "slab_exact_hz": [as_list(disp.slab[:, j] / (2 * np.pi)) for j in range(min(SHOWN_MODES, disp.slab.shape[1]))],
+        "slab_eq_2_4_hz": [as_list(w / (2 * np.pi)) for w in slab_approx],
+        "rail_family_hz": [{"factor": fac, "hz": as_list(w / (2 * np.pi))} for fac, w in rail_family],
+    }
 
-    # --- mode shapes psi_2, psi_3 (1975 numbering; strip indices 2, 3) for several kx (Figs. 2.4, 2.5)
+
+def _mode_shapes(sm: strip_modes.StripModes, slab: SlabParameters) -> dict[str, Any]:
+    """Mode shapes psi_2, psi_3 (1975 numbering; strip indices 2, 3) for several kx (Figs. 2.4, 2.5)."""
     y = np.linspace(0.0, slab.width, 81)
     kl_values = [0.0, 1.0, 3.0, 10.0, 30.0]
     ms = sm.solve(np.array(kl_values) / slab.width)
@@ -149,10 +232,13 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
         limit = strip_modes.psi_large_kx_eq_2_7(n_1975, y, slab.width)
         limit = limit / -limit[0]
         shape_data[f"psi{n_1975}"] = {"curves": curves, "limit_eq_2_7": as_list(limit)}
+    return {"y_over_l": as_list(y / slab.width), **shape_data}
 
-    # --- constant-wavenumber transmissibility, eq. 2.25 (Figs. 2.9, 2.10)
+
+def _transmissibility(rail: RailParameters, slab: SlabParameters, omega_os: float) -> dict[str, Any]:
+    """Constant-wavenumber transmissibility, eq. 2.25 (Figs. 2.9, 2.10), and eq. 2.53."""
     ratio = np.geomspace(0.3, 40.0, 400)
-    ft = ratio * p.omega_os / (2 * np.pi)
+    ft = ratio * omega_os / (2 * np.pi)
     fig29 = []
     for fac in (0.25, 1.0, 4.0):
         r2 = RailParameters(rail.mass_per_length, rail.bending_stiffness, fac * rail.fastener_stiffness, rail.fastener_loss_factor)
@@ -163,49 +249,41 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
     for kl in (0.0, 1.0, 2.0, 4.0, 8.0):
         t = slab_exact.mode_transmissibility(rail, slab, kl / slab.width, ft, n_elements=N_ELEMENTS)
         fig210.append({"kx_l": kl, "t_db": as_list(20 * np.log10(np.abs(t[2]).ravel()))})
+    return {"omega_over_omega_os": as_list(ratio), "fig_2_9": fig29,
+            "eq_2_53_db": as_list(20 * np.log10(t253)), "fig_2_10": fig210}
 
-    # --- cut-ons and coincidence
-    cut_exact = np.sort(np.asarray(sm.cut_on_frequencies(), dtype=float)) / (2 * np.pi)
-    cut_1975 = [float(slab_1975.slab_cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi) for n in (1, 2, 3, 4)]
-    coinc = slab_exact.coincidence_frequencies(rail, slab, f_max, n_elements=N_ELEMENTS, mode=0)
-    coinc_rock = slab_exact.coincidence_frequencies(rail, slab, f_max, n_elements=N_ELEMENTS, mode=1)
-    coinc_1975 = slab_1975.coincidence_frequency(rail, slab, n=1)
-    in_range = [c for c in coinc if f[0] <= c <= f_max]
 
-    # --- 5 Hz bands (Figs. 2.12, 2.13): exact and light-damping first mode on a 1 Hz grid
+def _bands_5hz(ex: dict[str, Any], rail: RailParameters, slab: SlabParameters, f_max: float) -> dict[str, Any]:
+    """5 Hz bands (Figs. 2.12, 2.13): exact and light-damping first mode on the united grid."""
+    fu, fb_max = ex["fu"], ex["fb_max"]
     cw = bands.constant_width_bands(5.0 * np.ceil(fu[0] / 5.0), 5.0 * np.floor(fb_max / 5.0), 5.0)
     light5 = slab_1975.integrated_spectrum_light_damping(2 * np.pi * fu, rail, slab, n=1, psi=1.0)
     lo5, up5 = cw.lower, cw.upper
-    band5 = {
+    return {
         "lower_hz": as_list(cw.lower), "upper_hz": as_list(cw.upper), "center_hz": as_list(cw.center),
-        "exact_total_db": as_list(db10(bands.band_average(fu, ex["total"], lo5, up5))),
-        "exact_mode1_db": as_list(db10(bands.band_average(fu, ex["per_mode"][0], lo5, up5))),
+        "exact_total_db": as_list(db10(bands.band_average(fu, ex["total_u"], lo5, up5))),
+        "exact_mode1_db": as_list(db10(bands.band_average(fu, ex["per_mode_u"][0], lo5, up5))),
         "light_damping_mode1_1975_db": as_list(db10(np.maximum(bands.band_average(fu, light5, lo5, up5), 1e-300))),
     }
 
-    # --- radiated power, eq. 2.46 (sigma_rad = 1: [6] of the 1975 report above 70 Hz; used as an
-    # upper bound below 70 Hz, where the real radiation efficiency of the slab is smaller)
-    ks2 = slab.support_stiffness**2 * (1 + slab.support_loss_factor**2)
-    w_rad = RHO0_C0 * omega**2 * total / ks2
 
-    # --- metrics
-    lo, hi = WEIGHTED_RANGE_HZ
-    weighted = {}
-    if f[0] <= lo and f_max >= hi:
-        weighted = {"exact_db": 10 * np.log10(band_weighted(f, total, lo, hi)),
-                    "rigid_db": 10 * np.log10(band_weighted(f, rigid, lo, hi))}
-        weighted["insertion_loss_db"] = weighted["rigid_db"] - weighted["exact_db"]
-    octs = octave_table(f, {"exact": total, "rigid": rigid, "light": np.maximum(light_total, 1e-300),
-                            "nonres": nonres_239, "chained": nonres_chained}, float(f[0]), f_max, 1)
-    for key, name in (("light", "light_damping_1975_db"), ("nonres", "nonresonant_1975_db"), ("chained", "nonresonant_chained_db")):
-        octs[name] = as_list(db10(octs.pop(key)))
-    octs["exact_db"] = as_list(db10(octs.pop("exact")))
-    octs["insertion_loss_db"] = as_list(db10(octs.pop("rigid")) - np.array(octs["exact_db"]))
-    thirds = octave_table(f, {"exact": total}, float(f[0]), f_max, 3)
-    thirds["exact_db"] = as_list(db10(thirds.pop("exact")))
+def _weighted_peak(f: np.ndarray, total: np.ndarray, weighted: dict[str, float]) -> dict[str, Any]:
+    return {
+        "integrated_force_10_175_hz_db": weighted.get("exact_db"),
+        "insertion_loss_10_175_hz_db": weighted.get("insertion_loss_db"),
+        "peak_integrated_force_db": float(db10(total.max())),
+        "peak_integrated_force_hz": float(f[int(np.argmax(total))]),
+    }
 
-    n_show = min(SHOWN_MODES, per_mode.shape[0])
-    derived = {
+
+def _derived(rail: RailParameters, slab: SlabParameters, f: np.ndarray, p, sm: strip_modes.StripModes,
+             psi0: np.ndarray, coinc: np.ndarray, coinc_rock: np.ndarray, approx: dict[str, Any]) -> dict[str, Any]:
+    cut_exact = np.sort(np.asarray(sm.cut_on_frequencies(), dtype=float)) / (2 * np.pi)
+    cut_1975 = [float(slab_1975.slab_cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi)
+                for n in (1, 2, 3, 4)]
+    coinc_1975 = slab_1975.coincidence_frequency(rail, slab, n=1)
+    nonres_ok, light_ratio = approx["nonres_ok"], approx["light_ratio"]
+    return {
         "rail_resonance_hz": p.omega_or / (2 * np.pi),
         "kappa1_per_m4": p.kappa1,
         "kappa2_per_m4": p.kappa2,
@@ -217,89 +295,49 @@ def compute_slab(sc: Scenario, f: np.ndarray, *, full: bool = True) -> dict[str,
         "fastener_stiffness_per_length_n_per_m2": rail.fastener_stiffness,
         "cross_mode_cutoffs_hz": as_list(cut_exact),
         "cross_mode_cutoffs_1975_hz": cut_1975,
-        "psi_y0_at_kx0": as_list(psi0[:n_show]),
+        "psi_y0_at_kx0": as_list(psi0[:min(SHOWN_MODES, psi0.size)]),
         "coincidence_hz": as_list(coinc),
         "coincidence_rocking_hz": as_list(coinc_rock),
         "coincidence_hz_1975": (None if coinc_1975 is None else float(coinc_1975)),
         "light_damping_ratio": light_ratio,
         "light_damping_valid": bool(light_ratio < 0.1),
         "nonresonant_valid_range_hz": ([float(f[nonres_ok].min()), float(f[nonres_ok].max())] if nonres_ok.any() else []),
-        "integrated_force_10_175_hz_db": weighted.get("exact_db"),
-        "insertion_loss_10_175_hz_db": weighted.get("insertion_loss_db"),
-        "peak_integrated_force_db": float(db10(total.max())),
-        "peak_integrated_force_hz": float(f[int(np.argmax(total))]),
     }
-    spectra = {
+
+
+def _spectra(f: np.ndarray, slab: SlabParameters, ex: dict[str, Any], a: dict[str, Any]) -> dict[str, Any]:
+    total, rigid = ex["total"], ex["rigid"]
+    # radiated power, eq. 2.46 (sigma_rad = 1: [6] of the 1975 report above 70 Hz; used as an
+    # upper bound below 70 Hz, where the real radiation efficiency of the slab is smaller)
+    ks2 = slab.support_stiffness**2 * (1 + slab.support_loss_factor**2)
+    w_rad = RHO0_C0 * (2 * np.pi * f)**2 * total / ks2
+    return {
         "integrated_force_exact_db": as_list(db10(total)),
         "integrated_force_rigid_mount_db": as_list(db10(rigid)),
         "insertion_loss_exact_db": as_list(db10(rigid) - db10(total)),
-        "integrated_force_light_damping_1975_db": as_list(db10(np.maximum(light_total, 1e-300))),
-        "integrated_force_light_damping_mode1_1975_db": as_list(db10(np.maximum(light1, 1e-300))),
-        "integrated_force_nonresonant_1975_db": as_list(db10(nonres_239)),
-        "integrated_force_nonresonant_as_printed_1975_db": as_list(db10(nonres_239_printed)),
-        "integrated_force_nonresonant_chained_db": as_list(db10(nonres_chained)),
-        "integrated_force_eq_2_54_db": as_list(db10(eq_2_54)),
-        "nonresonant_valid": [bool(v) for v in nonres_ok],
-        "rail_receptance_m_per_n": as_list(np.abs(receptance)),
-        "rail_receptance_rigid_base_m_per_n": as_list(np.abs(rec_rigid)),
-        "rail_impedance_exact_db": as_list(20 * np.log10(np.abs(z_exact))),
-        "rail_impedance_eq_2_18_db": as_list(20 * np.log10(np.abs(z_218))),
-        "rail_impedance_eq_2_18_as_printed_db": as_list(20 * np.log10(np.abs(z_218_printed))),
-        "transmissibility_eq_2_53_db": as_list(20 * np.log10(t_2_53)),
-        "sdof_transmissibility_slab_loss_db": as_list(20 * np.log10(t_sdof)),
+        "integrated_force_light_damping_1975_db": as_list(db10(np.maximum(a["light_total"], 1e-300))),
+        "integrated_force_light_damping_mode1_1975_db": as_list(db10(np.maximum(a["light1"], 1e-300))),
+        "integrated_force_nonresonant_1975_db": as_list(db10(a["nonres_239"])),
+        "integrated_force_nonresonant_as_printed_1975_db": as_list(db10(a["nonres_239_printed"])),
+        "integrated_force_nonresonant_chained_db": as_list(db10(a["nonres_chained"])),
+        "integrated_force_eq_2_54_db": as_list(db10(a["eq_2_54"])),
+        "nonresonant_valid": [bool(v) for v in a["nonres_ok"]],
+        "rail_receptance_m_per_n": as_list(np.abs(ex["receptance"])),
+        "rail_receptance_rigid_base_m_per_n": as_list(np.abs(ex["receptance_rigid"])),
+        "rail_impedance_exact_db": as_list(20 * np.log10(np.abs(ex["z_exact"]))),
+        "rail_impedance_eq_2_18_db": as_list(20 * np.log10(np.abs(a["z_218"]))),
+        "rail_impedance_eq_2_18_as_printed_db": as_list(20 * np.log10(np.abs(a["z_218_printed"]))),
+        "transmissibility_eq_2_53_db": as_list(20 * np.log10(a["t_2_53"])),
+        "sdof_transmissibility_slab_loss_db": as_list(20 * np.log10(a["t_sdof"])),
         "radiated_power_per_force_db": as_list(db10(w_rad)),
     }
-    exc = None
-    if sc.excitation is not None:
-        from reportgen.analysis.excitation import compute_excitation
-
-        exc = compute_excitation(sc, f, z_exact, total, per_mode[0], t_sdof)
-    return {
-        "excitation": exc,
-        "derived": derived,
-        "spectra": spectra,
-        "slab": {
-            **mode_contributions(f, per_mode, total),
-            "dispersion": {
-                "kx_per_m": as_list(kx),
-                "coupled_hz": [as_list(disp.coupled[:, j] / (2 * np.pi)) for j in range(min(8, disp.coupled.shape[1]))],
-                "rail_hz": as_list(disp.rail / (2 * np.pi)),
-                "slab_exact_hz": [as_list(disp.slab[:, j] / (2 * np.pi)) for j in range(min(SHOWN_MODES, disp.slab.shape[1]))],
-                "slab_eq_2_4_hz": [as_list(w / (2 * np.pi)) for w in slab_approx],
-                "rail_family_hz": [{"factor": r["factor"], "hz": as_list(np.array(r["omega"]) / (2 * np.pi))} for r in rail_family],
-            },
-            "mode_shapes": {"y_over_l": as_list(y / slab.width), **shape_data},
-            "transmissibility": {"omega_over_omega_os": as_list(ratio), "fig_2_9": fig29,
-                                 "eq_2_53_db": as_list(20 * np.log10(t253)), "fig_2_10": fig210},
-            "bands_5hz": band5,
-            "octave_bands": octs,
-            "third_octave_bands": thirds,
-            "weighted_10_175": weighted,
-            "coincidence_in_range_hz": as_list(in_range),
-        },
-        "checks": [_coincidence_check(f, in_range, coinc_rock)],
-    }
 
 
-def _weighted_and_octaves(f, total, rigid):
-    lo, hi = WEIGHTED_RANGE_HZ
-    weighted = {}
-    if f[0] <= lo and f[-1] >= hi:
-        weighted = {"exact_db": 10 * np.log10(band_weighted(f, total, lo, hi)),
-                    "rigid_db": 10 * np.log10(band_weighted(f, rigid, lo, hi))}
-        weighted["insertion_loss_db"] = weighted["rigid_db"] - weighted["exact_db"]
-    octs = octave_table(f, {"exact": total, "rigid": rigid}, float(f[0]), float(f[-1]), 1)
-    octs["exact_db"] = as_list(db10(octs.pop("exact")))
-    octs["insertion_loss_db"] = as_list(db10(octs.pop("rigid")) - np.array(octs["exact_db"]))
-    return weighted, octs
-
-
-def _compute_slab_metrics(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
-    rail, slab = rail_parameters(sc), slab_parameters(sc)
-    ex = exact_spectra(rail, slab, f)
-    weighted, octs = _weighted_and_octaves(f, ex["total"], ex["rigid"])
-    coinc = slab_exact.coincidence_frequencies(rail, slab, float(f[-1]), n_elements=N_ELEMENTS, mode=0)
-    in_range = [c for c in coinc if f[0] <= c <= f[-1]]
+def _compute_slab_metrics(track: TrackAssembly, f: np.ndarray) -> dict[str, Any]:
+    rail, slab = track.kernel()
+    ex = exact_spectra(track, f)
+    weighted, octs = weighted_and_octaves(f, ex["total"], ex["rigid"])
+    coinc, in_range = coincidences(rail, slab, f)
     p = slab_1975.derived_parameters(rail, slab)
     return {
         "derived": {"rail_resonance_hz": p.omega_or / (2 * np.pi), "coincidence_hz": as_list(coinc),
@@ -308,19 +346,5 @@ def _compute_slab_metrics(sc: Scenario, f: np.ndarray) -> dict[str, Any]:
         "spectra": {"integrated_force_exact_db": as_list(db10(ex["total"])),
                     "insertion_loss_exact_db": as_list(db10(ex["rigid"]) - db10(ex["total"]))},
         "slab": {"octave_bands": octs, "weighted_10_175": weighted, "coincidence_in_range_hz": as_list(in_range)},
-        "checks": [_coincidence_check(f, in_range, [])],
-    }
-
-
-def _coincidence_check(f, in_range, coinc_rock) -> dict[str, Any]:
-    f_max = float(f[-1])
-    return {
-        "id": "coincidence",
-        "title": "No rail/slab coincidence in the frequency range (§1.4, §2.6.1)",
-        "value": (float(in_range[0]) if in_range else None), "unit": "Hz",
-        "limit": f"none in {f[0]:g}-{f_max:g} Hz", "passed": not in_range,
-        "reason": (f"coincidence of the rail and the first slab mode at {', '.join(f'{c:.1f}' for c in in_range)} Hz "
-                   "lies inside the frequency range: the slab performance deteriorates there" if in_range else
-                   "the rail and first-slab-mode dispersion curves do not cross in the frequency range"
-                   + (f" (the rocking mode, omitted by the 1975 model, crosses at {coinc_rock[0]:.1f} Hz)" if len(coinc_rock) else "")),
+        "checks": [checks.coincidence(float(f[0]), float(f[-1]), in_range, []).as_dict()],
     }

@@ -57,6 +57,10 @@ Public API
 :func:`rigid_slab_force_spectrum`
     Closed-form :math:`\\Pi_F/S_q` [m^-2] for a cross-rigid, locally reacting
     mass-spring slab.
+:func:`track_force_spectrum`, :func:`track_receptance`, :func:`track_modes`
+    The same on a typed :class:`~reportgen.models.track.TrackAssembly` (floating
+    slab, floating ties or the reference track); several rails and a compliant
+    foundation raise :class:`NotImplementedError` (issues 9 and 14).
 :class:`StripModalTable`, :class:`KxIndependentModes`
     Cross-mode data providers (``width``, ``n_modes``, ``bending(kx)``
     [N/m^3], ``psi_y0(kx)`` [-]). Any object with these members can be passed as
@@ -73,13 +77,22 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any
 
 import numpy as np
-from scipy.interpolate import CubicSpline
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from reportgen.models import rail as rail_model
 from reportgen.models.parameters import RailParameters, SlabParameters
+from reportgen.models.quadrature import FloatArray, IntArray
+from reportgen.models.quadrature import adaptive_gk as _adaptive_gk
 from reportgen.models.strip_modes import StripModes
+from reportgen.models.track import BondedSection, TrackAssembly
+from reportgen.models.track.modes import KxIndependentModes, Modes, StripModalTable, cross_modes
+from reportgen.models.track.modes import bending_and_psi as _bending_and_psi
+
+ComplexArray = NDArray[np.complex128]
 
 __all__ = [
     "StripModalTable",
@@ -95,187 +108,14 @@ __all__ = [
     "rigid_slab_force_spectrum",
     "wavenumber_response",
     "WavenumberResponse",
+    "track_modes",
+    "track_force_spectrum",
+    "track_receptance",
 ]
 
-# ---------------------------------------------------------------------------
-# Gauss-Kronrod 7/15 (QUADPACK qk15)
-_XGK = np.array(
-    [
-        0.991455371120812639206854697526329,
-        0.949107912342758524526189684047851,
-        0.864864423359769072789712788640926,
-        0.741531185599394439863864773280788,
-        0.586087235467691130294144845693013,
-        0.405845151377397166906606412076961,
-        0.207784955007898467600689403773245,
-        0.0,
-    ]
-)
-_WGK = np.array(
-    [
-        0.022935322010529224963732008058970,
-        0.063092092629978553290700663189204,
-        0.104790010322250183839876322541518,
-        0.140653259715525918745189590510238,
-        0.169004726639267902826583426598550,
-        0.190350578064785409913256402421014,
-        0.204432940075298892414161999234649,
-        0.209482141084727828012999174891714,
-    ]
-)
-_WG = np.array(
-    [
-        0.129484966168869693270611432679082,
-        0.279705391489276667901467771423780,
-        0.381830050505118944950369775488975,
-        0.417959183673469387755102040816327,
-    ]
-)
-_NODES = np.concatenate([-_XGK[:-1], [0.0], _XGK[:-1][::-1]])
-_WK = np.concatenate([_WGK[:-1], [_WGK[-1]], _WGK[:-1][::-1]])
-_WGF = np.zeros(15)
-_WGF[[1, 3, 5]] = _WG[:3]
-_WGF[[13, 11, 9]] = _WG[:3]
-_WGF[7] = _WG[3]
-
-
-def _adaptive_gk(func, breakpoints, rtol, atol=0.0, max_iter=60, max_intervals=2_000_000):
-    """Vectorised global-adaptive GK15 on many independent integrals.
-
-    ``func(k, iw)`` -> (P, m) values at points ``k`` for integral index ``iw``.
-    ``breakpoints`` is a list (one per integral) of sorted 1-D arrays.
-    Returns (integrals (n, m), error (n,), n_evaluations).
-    """
-    n = len(breakpoints)
-    a = np.concatenate([bp[:-1] for bp in breakpoints])
-    b = np.concatenate([bp[1:] for bp in breakpoints])
-    iw = np.concatenate([np.full(len(bp) - 1, i) for i, bp in enumerate(breakpoints)])
-    keep = b > a
-    a, b, iw = a[keep], b[keep], iw[keep]
-
-    def evaluate(a, b, iw):
-        half = 0.5 * (b - a)
-        mid = 0.5 * (b + a)
-        x = mid[:, None] + half[:, None] * _NODES[None, :]
-        f = func(x.ravel(), np.repeat(iw, 15)).reshape(x.shape + (-1,))
-        ik = half[:, None] * np.einsum("q,iqm->im", _WK, f)
-        ig = half[:, None] * np.einsum("q,iqm->im", _WGF, f)
-        err = np.abs((ik - ig).sum(axis=1))
-        return ik, err
-
-    val, err = evaluate(a, b, iw)
-    n_eval = 15 * a.size
-    for _ in range(max_iter):
-        tot = np.zeros((n, val.shape[1]), dtype=val.dtype)
-        np.add.at(tot, iw, val)
-        scale = np.abs(tot.sum(axis=1))
-        e_tot = np.bincount(iw, weights=err, minlength=n)
-        cnt = np.bincount(iw, minlength=n)
-        tol = np.maximum(rtol * scale, atol)
-        conv = e_tot <= tol
-        if np.all(conv) or a.size > max_intervals:
-            break
-        tau = tol / np.maximum(cnt, 1)
-        split = (~conv[iw]) & (err > tau[iw])
-        if not np.any(split):
-            break
-        m = 0.5 * (a[split] + b[split])
-        na = np.concatenate([a[split], m])
-        nb = np.concatenate([m, b[split]])
-        niw = np.concatenate([iw[split], iw[split]])
-        nval, nerr = evaluate(na, nb, niw)
-        n_eval += 15 * na.size
-        ks = ~split
-        a = np.concatenate([a[ks], na])
-        b = np.concatenate([b[ks], nb])
-        iw = np.concatenate([iw[ks], niw])
-        val = np.concatenate([val[ks], nval])
-        err = np.concatenate([err[ks], nerr])
-    tot = np.zeros((n, val.shape[1]), dtype=val.dtype)
-    np.add.at(tot, iw, val)
-    e_tot = np.bincount(iw, weights=err, minlength=n)
-    return tot, e_tot, n_eval
-
-
-# ---------------------------------------------------------------------------
-# Cross-mode data providers
-
-
-class StripModalTable:
-    """Free-edge strip cross-modes (eq. B.3-B.5) tabulated on a k_x grid, cubic-spline interpolated.
-
-    Parameters
-    ----------
-    slab : SlabParameters
-    k_max : float
-        Largest wavenumber of the table [rad/m].
-    n_elements : int, optional
-        Finite elements across the width (``2*(n_elements+1)`` modes, all kept).
-    n_table : int, optional
-        Number of table wavenumbers (sinh-graded from 0 to ``k_max``).
-
-    Notes
-    -----
-    :math:`\\gamma_n^4(k_x)` and :math:`\\psi_n(y_0;k_x)` are smooth and even
-    in :math:`k_x`; the splines are clamped to zero slope at :math:`k_x = 0`.
-    :math:`k_x^4` is added exactly in :meth:`bending`.
-    """
-
-    def __init__(self, slab: SlabParameters, k_max: float, n_elements: int = 20, n_table: int = 400):
-        self.slab = slab
-        self.width = float(slab.width)
-        self.strip = StripModes(slab, n_elements=n_elements)
-        self.n_modes = self.strip.n_modes
-        self.k_max = float(k_max)
-        # The table depends only on the strip geometry (width, Poisson ratio, rail
-        # position), the discretisation and the k_x grid: cached (see _strip_table).
-        self.k_table, self.gamma4_table, self.psi_table, self._spline = _strip_table(
-            self.width, float(slab.poisson_ratio), float(slab.rail_position), int(n_elements), float(k_max), int(n_table))
-
-    def _eval(self, kx):
-        k = np.abs(np.asarray(kx, dtype=float))
-        d = self._spline(k)
-        return k, d[..., : self.n_modes], d[..., self.n_modes :]
-
-    def bending(self, kx):
-        """Modal bending stiffness :math:`D(\\gamma_n^4 + k_x^4)` [N/m^3], shape (..., n_modes)."""
-        k, g4, _ = self._eval(kx)
-        return self.slab.bending_stiffness * (g4 + k[..., None] ** 4)
-
-    def psi_y0(self, kx):
-        """:math:`\\psi_n(y_0; k_x)` [-], shape (..., n_modes)."""
-        return self._eval(kx)[2]
-
-    def bending_and_psi(self, kx):
-        """Both of the above in one spline evaluation."""
-        k, g4, p = self._eval(kx)
-        return self.slab.bending_stiffness * (g4 + k[..., None] ** 4), p
-
-
 @lru_cache(maxsize=16)
-def _strip_table(width, poisson_ratio, rail_position, n_elements, k_max, n_table):
-    """Strip cross-modes on the sinh-graded table grid and their spline (read-only, cached).
-
-    Keyed by exactly the inputs the mode shapes depend on, so a cached table is
-    bit-for-bit the table that would be computed (sweeps over support stiffness,
-    damping, masses or D reuse it)."""
-    geometry = SlabParameters(1.0, 1.0, width, poisson_ratio, 1.0, 0.0, rail_position)
-    strip = StripModes(geometry, n_elements=n_elements)
-    c = 1.0 / width
-    u = np.linspace(0.0, np.arcsinh(k_max / c), n_table)
-    k_table = c * np.sinh(u)
-    k_table[-1] = k_max
-    ms = strip.solve(k_table)
-    data = np.concatenate([ms.gamma4, ms.psi_y0], axis=1)
-    spline = CubicSpline(k_table, data, axis=0, bc_type=((1, np.zeros(data.shape[1])), "not-a-knot"))
-    gamma4, psi = ms.gamma4, ms.psi_y0
-    for a in (k_table, gamma4, psi):
-        a.flags.writeable = False
-    return k_table, gamma4, psi, spline
-
-
-@lru_cache(maxsize=16)
-def _coincidence_grid(width, poisson_ratio, rail_position, n_elements, k_end):
+def _coincidence_grid(width: float, poisson_ratio: float, rail_position: float, n_elements: int,
+                      k_end: float) -> tuple[FloatArray, FloatArray, FloatArray]:
     """k grid of the coincidence search with lambda_j(k) and psi_j(y0; k) (read-only, cached)."""
     geometry = SlabParameters(1.0, 1.0, width, poisson_ratio, 1.0, 0.0, rail_position)
     kg = np.linspace(1e-6 * k_end, k_end, 2000)
@@ -286,57 +126,17 @@ def _coincidence_grid(width, poisson_ratio, rail_position, n_elements, k_end):
     return kx, lam, psi
 
 
-class KxIndependentModes:
-    """Cross-modes independent of k_x, with no along-track bending (floating ties, §2.10).
-
-    The plug-in for a floating-tie model (§2.10 of [1]) or for a locally reacting
-    slab: :math:`B_n` and :math:`\\psi_n(y_0)` are constants.
-
-    Parameters
-    ----------
-    width : float
-        :math:`L` [m] (modes normalised to :math:`\\int\\psi^2 = L`).
-    bending : array_like
-        :math:`B_n` [N/m^3] (e.g. :math:`D\\gamma_n^4(0)`).
-    psi_y0 : array_like
-        :math:`\\psi_n(y_0)` [-].
-    """
-
-    def __init__(self, width, bending, psi_y0):
-        self.width = float(width)
-        self._b = np.atleast_1d(np.asarray(bending, dtype=float))
-        self._p = np.atleast_1d(np.asarray(psi_y0, dtype=float))
-        self.n_modes = self._b.size
-
-    def bending(self, kx):
-        """[N/m^3], shape (..., n_modes)."""
-        k = np.asarray(kx, dtype=float)
-        return np.broadcast_to(self._b, k.shape + (self.n_modes,))
-
-    def psi_y0(self, kx):
-        """[-], shape (..., n_modes)."""
-        k = np.asarray(kx, dtype=float)
-        return np.broadcast_to(self._p, k.shape + (self.n_modes,))
-
-    def bending_and_psi(self, kx):
-        return self.bending(kx), self.psi_y0(kx)
-
-
-def _bending_and_psi(modes, k):
-    if hasattr(modes, "bending_and_psi"):
-        return modes.bending_and_psi(k)
-    return modes.bending(k), modes.psi_y0(k)
-
 
 # ---------------------------------------------------------------------------
 # Core wavenumber-domain solution
 
 
-def _complex(k, eta):
+def _complex(k: float, eta: float) -> complex:
     return k * (1.0 - 1j * eta)
 
 
-def _response(rail, slab, modes, k, omega):
+def _response(rail: RailParameters, slab: SlabParameters, modes: Any, k: FloatArray,
+              omega: FloatArray) -> tuple[ComplexArray, ComplexArray]:
     """Exact wavenumber-domain solution at points (k, omega), both shape (P,).
 
     Returns xi/q [m^2/N], w_n/q [m^2/N] (P, n_modes).
@@ -352,7 +152,7 @@ def _response(rail, slab, modes, k, omega):
     return xi, wn
 
 
-def _k_top(rail, slab, omega_max):
+def _k_top(rail: RailParameters, slab: SlabParameters, omega_max: float) -> float:
     """Upper wavenumber beyond which the integrands are negligible [rad/m]."""
     c = [
         (rail.fastener_stiffness / rail.bending_stiffness) ** 0.25,
@@ -360,10 +160,12 @@ def _k_top(rail, slab, omega_max):
         (max(slab.mass_per_area * omega_max**2, slab.support_stiffness) / slab.bending_stiffness) ** 0.25,
         np.pi / slab.width,
     ]
-    return 12.0 * max(c)
+    return float(12.0 * max(c))
 
 
-def _breakpoints(rail, slab, modes, omega, k_top, grade=(1e-3, 1e-2, 0.1), n_uniform=10, full=False):
+def _breakpoints(rail: RailParameters, slab: SlabParameters, modes: Any, omega: FloatArray, k_top: float,
+                 grade: tuple[float, ...] = (1e-3, 1e-2, 0.1), n_uniform: int = 10,
+                 full: bool = False) -> list[FloatArray]:
     """Per-frequency breakpoints at free-wave wavenumbers (k >= 0) [rad/m]."""
     n_k = 300
     kg = np.linspace(0.0, k_top, n_k) if not hasattr(modes, "k_table") else modes.k_table
@@ -398,12 +200,12 @@ def _breakpoints(rail, slab, modes, omega, k_top, grade=(1e-3, 1e-2, 0.1), n_uni
         br = np.maximum.accumulate(br)
         kk = np.interp(w2, br, kg, left=np.nan, right=np.nan)
         pts.append(kk)
-    pts = np.array(pts).T  # (n_w, n_br)
+    pts_a = np.array(pts).T  # (n_w, n_br)
     out = []
-    grade = np.asarray(grade, dtype=float)
+    grade_a = np.asarray(grade, dtype=float)
     for i in range(omega.size):
-        p = pts[i][np.isfinite(pts[i]) & (pts[i] > 0) & (pts[i] < k_top)]
-        g = np.concatenate([p, (p[:, None] * (1 + grade)).ravel(), (p[:, None] * (1 - grade)).ravel()])
+        p = pts_a[i][np.isfinite(pts_a[i]) & (pts_a[i] > 0) & (pts_a[i] < k_top)]
+        g = np.concatenate([p, (p[:, None] * (1 + grade_a)).ravel(), (p[:, None] * (1 - grade_a)).ravel()])
         bp = np.unique(np.concatenate([[0.0, k_top], g[(g > 0) & (g < k_top)], k_top * 2.0 ** -np.arange(n_uniform)]))
         out.append(bp)
     return out
@@ -463,11 +265,11 @@ class DispersionResult:
 def integrated_force_spectrum(
     rail: RailParameters,
     slab: SlabParameters,
-    frequency_hz,
+    frequency_hz: ArrayLike,
     *,
     rtol: float = 1e-3,
     n_elements: int = 20,
-    modes=None,
+    modes: Any = None,
 ) -> ForceSpectrumResult:
     """Exact integrated spectrum of the tunnel-floor force (eq. 2.26-2.28).
 
@@ -518,9 +320,10 @@ def integrated_force_spectrum(
     ks2 = slab.support_stiffness**2 * (1 + slab.support_loss_factor**2)
     L = modes.width
 
-    def func(k, iw):
+    def func(k: FloatArray, iw: IntArray) -> FloatArray:
         _, wn = _response(rail, slab, modes, k, omega[iw])
-        return (ks2 * L / np.pi) * (wn.real**2 + wn.imag**2)
+        out: FloatArray = (ks2 * L / np.pi) * (wn.real**2 + wn.imag**2)
+        return out
 
     bps = _breakpoints(rail, slab, modes, omega, k_top)
     tot, err, nev = _adaptive_gk(func, bps, rtol)
@@ -531,12 +334,12 @@ def integrated_force_spectrum(
 def rail_receptance(
     rail: RailParameters,
     slab: SlabParameters,
-    frequency_hz,
+    frequency_hz: ArrayLike,
     *,
     rtol: float = 1e-6,
     n_elements: int = 20,
-    modes=None,
-):
+    modes: Any = None,
+) -> ComplexArray:
     """Driving-point receptance of the rail on the coupled slab, :math:`\\xi(0)/q` [m/N].
 
     :math:`(1/2\\pi)\\int\\hat\\xi/\\hat q\\,dk_x` (eq. C.12 at x = 0) with the
@@ -567,7 +370,7 @@ def rail_receptance(
         modes = StripModalTable(slab, k_top, n_elements=n_elements)
     k_top = min(k_top, getattr(modes, "k_max", np.inf))
 
-    def func(k, iw):
+    def func(k: FloatArray, iw: IntArray) -> ComplexArray:
         xi, _ = _response(rail, slab, modes, k, omega[iw])
         return (xi / np.pi)[:, None]
 
@@ -577,10 +380,11 @@ def rail_receptance(
     kr = _complex(rail.fastener_stiffness, rail.fastener_loss_factor)
     c = kr - rail.mass_per_length * omega**2
     tail = 1.0 / (3 * ei * k_top**3) - c / (7 * ei**2 * k_top**7)
-    return tot[:, 0] + tail / np.pi
+    rec: ComplexArray = tot[:, 0] + tail / np.pi
+    return rec
 
 
-def rail_impedance(rail: RailParameters, slab: SlabParameters, frequency_hz, **kwargs):
+def rail_impedance(rail: RailParameters, slab: SlabParameters, frequency_hz: ArrayLike, **kwargs: Any) -> ComplexArray:
     """Driving-point impedance :math:`z_r = q/(-j\\omega\\xi(0))` [N s/m] of the coupled rail.
 
     Exact counterpart of eq. 2.18 (Fig. 2.8). Keyword arguments go to
@@ -590,7 +394,8 @@ def rail_impedance(rail: RailParameters, slab: SlabParameters, frequency_hz, **k
     return 1.0 / (-1j * 2 * np.pi * f * rail_receptance(rail, slab, f, **kwargs))
 
 
-def coupled_dispersion(rail: RailParameters, slab: SlabParameters, kx, *, n_elements: int = 20) -> DispersionResult:
+def coupled_dispersion(rail: RailParameters, slab: SlabParameters, kx: Any, *,
+                       n_elements: int = 20) -> DispersionResult:
     """Undamped coupled dispersion curves (eq. C.5 / C.10c zeros, Fig. 2.7) and the uncoupled curves (eq. 2.2, 2.4, Fig. 2.3).
 
     For each real :math:`k_x` the generalized eigenproblem of the rail DOF plus
@@ -643,7 +448,7 @@ def coupled_dispersion(rail: RailParameters, slab: SlabParameters, kx, *, n_elem
 
 def coincidence_frequencies(
     rail: RailParameters, slab: SlabParameters, f_max_hz: float, *, n_elements: int = 20, mode: int = 0
-):
+) -> FloatArray:
     """Structural-wave coincidence frequencies (eq. C.16) [Hz].
 
     Exact crossings, for real :math:`k_x > 0`, of the rail curve with the slab
@@ -682,7 +487,7 @@ def coincidence_frequencies(
     k_end = 1.5 * (max(rail.mass_per_length, slab.mass_per_area) * w_max**2 / min(rail.bending_stiffness, slab.bending_stiffness)) ** 0.25
     L = slab.width
 
-    def diff(k):
+    def diff(k: float | FloatArray) -> tuple[FloatArray, FloatArray]:
         ms = sm.solve(k)
         w1 = (
             slab.bending_stiffness * ms.lam[:, mode]
@@ -742,7 +547,8 @@ class WavenumberResponse:
     floor_pressure: np.ndarray | None
 
 
-def wavenumber_response(rail: RailParameters, slab: SlabParameters, kx, frequency_hz, *, y=None, n_elements: int = 20):
+def wavenumber_response(rail: RailParameters, slab: SlabParameters, kx: Any, frequency_hz: ArrayLike, *,
+                        y: Any = None, n_elements: int = 20) -> WavenumberResponse:
     """Exact rail, fastener, slab-modal and slab-field response at given (k_x, f) (eq. C.7, 2.22).
 
     Uses the exact strip modes at each ``kx`` (no interpolation), all modes.
@@ -786,7 +592,8 @@ def wavenumber_response(rail: RailParameters, slab: SlabParameters, kx, frequenc
     return WavenumberResponse(kx, f, xi, fr, wn, y, field, pressure)
 
 
-def mode_transmissibility(rail: RailParameters, slab: SlabParameters, kx, frequency_hz, *, n_elements: int = 20):
+def mode_transmissibility(rail: RailParameters, slab: SlabParameters, kx: float, frequency_hz: ArrayLike, *,
+                          n_elements: int = 20) -> FloatArray:
     """Constant-wavenumber modal transmissibility (eq. 2.25) [-].
 
     :math:`T_{n,k_x}(\\omega) = L\\,|K_s^*\\hat w_n/\\hat q|`: the modal floor
@@ -815,10 +622,11 @@ def mode_transmissibility(rail: RailParameters, slab: SlabParameters, kx, freque
     """
     r = wavenumber_response(rail, slab, float(kx), frequency_hz, n_elements=n_elements)
     ks = abs(_complex(slab.support_stiffness, slab.support_loss_factor))
-    return (slab.width * ks * np.abs(r.modal[0])).T
+    t: FloatArray = (slab.width * ks * np.abs(r.modal[0])).T
+    return t
 
 
-def rigid_slab_force_spectrum(rail: RailParameters, slab: SlabParameters, frequency_hz):
+def rigid_slab_force_spectrum(rail: RailParameters, slab: SlabParameters, frequency_hz: ArrayLike) -> FloatArray:
     """Closed-form :math:`\\Pi_F/S_q` [m^-2] for a cross-rigid, locally reacting slab.
 
     Rail (Euler beam) on fasteners on a slab that moves only in translation,
@@ -857,4 +665,67 @@ def rigid_slab_force_spectrum(rail: RailParameters, slab: SlabParameters, freque
     A = (keff - rail.mass_per_length * w**2) / ei
     a = A**0.25
     integral = (np.pi / np.sqrt(2)) * ((a**-3 - np.conj(a) ** -3) / (np.conj(A) - A)).real
-    return abs(ks) ** 2 * L * np.abs(keff / z) ** 2 * integral / (2 * np.pi * ei**2)
+    spectrum: FloatArray = abs(ks) ** 2 * L * np.abs(keff / z) ** 2 * integral / (2 * np.pi * ei**2)
+    return spectrum
+
+
+# ---------------------------------------------------------------------------
+# Track assemblies (reportgen.models.track): slab, ties and the reference track
+
+
+def track_modes(track: TrackAssembly, f_max_hz: float, *, n_elements: int = 20) -> Modes:
+    """Cross-modes of a floating track's section, tabulated for frequencies up to ``f_max_hz`` [Hz].
+
+    Build them once and pass them as ``modes=`` to :func:`track_force_spectrum` and
+    :func:`track_receptance` (the same table the solver would build itself).
+    """
+    rail, slab = track.kernel()
+    return cross_modes(track, _k_top(rail, slab, 2 * np.pi * float(f_max_hz)), n_elements)
+
+
+def track_force_spectrum(track: TrackAssembly, frequency_hz: ArrayLike, *, rtol: float = 1e-3,
+                         n_elements: int = 20, modes: Modes | None = None) -> ForceSpectrumResult:
+    """Integrated spectrum of the floor force :math:`\\Pi_F/S_q` [m^-2] of any one-rail track (eq. 2.26-2.28).
+
+    A floating slab or floating ties: the exact solution of
+    :func:`integrated_force_spectrum` with the section's cross-modes. The reference
+    track (a :class:`~reportgen.models.track.BondedSection`): the rail on its
+    fasteners bonded to the floor (:func:`reportgen.models.rail.rigid_base_integrated_force_spectrum`,
+    one "mode").
+
+    Raises
+    ------
+    NotImplementedError
+        Several rails (issue 9) or a compliant foundation (issue 14).
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    if isinstance(track.section, BondedSection):
+        if not track.foundation.is_rigid:
+            raise NotImplementedError("the reference track on a compliant foundation (issue 14)")
+        total = rail_model.rigid_base_integrated_force_spectrum(track.rail.parameters(), track.width, f)
+        return ForceSpectrumResult(f, total, total[None, :], np.zeros_like(total), 0)
+    rail, slab = track.kernel()
+    if modes is None:
+        modes = track_modes(track, float(f.max()), n_elements=n_elements)
+    return integrated_force_spectrum(rail, slab, f, rtol=rtol, n_elements=n_elements, modes=modes)
+
+
+def track_receptance(track: TrackAssembly, frequency_hz: ArrayLike, *, rtol: float = 1e-6,
+                     n_elements: int = 20, modes: Modes | None = None) -> NDArray[np.complex128]:
+    """Driving-point receptance of the rail :math:`\\xi(0)/q` [m/N] of any one-rail track.
+
+    Floating section: :func:`rail_receptance` (eq. C.12 at x = 0); reference
+    track: the rail on its fasteners on a rigid base
+    (:func:`reportgen.models.rail.point_receptance`, limit of eq. 2.18).
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    if isinstance(track.section, BondedSection):
+        if not track.foundation.is_rigid:
+            raise NotImplementedError("the reference track on a compliant foundation (issue 14)")
+        out: NDArray[np.complex128] = rail_model.point_receptance(track.rail.parameters(), 2 * np.pi * f)
+        return out
+    rail, slab = track.kernel()
+    if modes is None:
+        modes = track_modes(track, float(f.max()), n_elements=n_elements)
+    rec: NDArray[np.complex128] = rail_receptance(rail, slab, f, rtol=rtol, n_elements=n_elements, modes=modes)
+    return rec

@@ -57,13 +57,10 @@ References
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from scipy import integrate
 
 __all__ = [
-    "CheckResult",
     "winkler_beta",
     "winkler_deflection",
     "winkler_moment",
@@ -80,42 +77,12 @@ __all__ = [
     "air_layer_stiffness",
     "support_stiffness_with_air",
     "mass_for_resonance",
-    "check_max",
-    "check_deflection",
-    "check_bending_stress",
-    "check_resonance_band",
 ]
 
 #: Ratio of specific heats of air [-].
 GAMMA_AIR = 1.4
 #: Standard atmospheric pressure [Pa].
 P_ATM = 101325.0
-
-
-@dataclass(frozen=True)
-class CheckResult:
-    """Outcome of one design check.
-
-    Attributes
-    ----------
-    name : str
-        Short identifier of the check.
-    value : float
-        Computed value [SI unit of the check].
-    limit : float
-        Limit it is compared with [same unit]; for band checks the violated
-        (or nearest) band edge.
-    passed : bool
-        True if the check is satisfied.
-    reason : str
-        One-line human-readable explanation.
-    """
-
-    name: str
-    value: float
-    limit: float
-    passed: bool
-    reason: str
 
 
 # ---------------------------------------------------------------------------
@@ -364,55 +331,58 @@ def train_moment(x, positions, axle_loads, bending_stiffness, foundation_modulus
                                  foundation_modulus), axis=-1)
 
 
-def train_extremes(positions, axle_loads, bending_stiffness, foundation_modulus,
-                   points_per_wavelength=256):
-    r"""Extreme rail deflection and moment under a train (Hetényi 1946 [2]_).
+def train_extremes(x, deflection, moment, positions, wheel_load, n_grid=4001):
+    r"""Extreme rail deflection and moment under a train by superposing one wheel's influence lines.
 
-    Evaluates :func:`train_deflection` and :func:`train_moment` on a grid
-    covering the train plus :math:`3\pi/\beta` either side, refined to
-    ``points_per_wavelength`` points per :math:`2\pi/\beta` and including the
-    axle positions themselves (where the sagging maxima occur).
+    Linear superposition of the single-wheel influence lines :math:`w_1(|x - x_i|)`,
+    :math:`M_1(|x - x_i|)` (e.g. :func:`winkler_deflection`, :func:`two_layer_rail_deflection`
+    per unit load, tabulated on :math:`0 \le x \le x_{max}`, zero beyond) for equal wheel
+    loads at the axle positions :math:`x_i`, on a uniform grid of ``n_grid`` points from
+    :math:`x_1 - x_{max}` to :math:`x_n + x_{max}` united with the axle positions
+    (where the sagging maxima occur). Between table points the lines are
+    interpolated linearly.
 
     Parameters
     ----------
+    x : array_like
+        Distances from the wheel, ascending from 0 [m].
+    deflection : array_like
+        :math:`w_1(x)` per unit wheel load [m/N].
+    moment : array_like
+        :math:`M_1(x)` per unit wheel load [m] (N m per N).
     positions : array_like
         Axle positions [m].
-    axle_loads : array_like
-        Axle loads [N].
-    bending_stiffness : float
-        :math:`EI` of one rail [N m^2].
-    foundation_modulus : float
-        :math:`k` per unit length of one rail [N/m^2].
-    points_per_wavelength : int, default 256
-        Grid density.
+    wheel_load : float
+        Load of each wheel on this rail [N].
+    n_grid : int, default 4001
+        Uniform grid points.
 
     Returns
     -------
     dict
-        ``max_deflection`` [m], ``x_max_deflection`` [m], ``max_moment``
-        (sagging) [N m], ``x_max_moment`` [m], ``min_moment`` (most negative,
-        hogging) [N m], ``x_min_moment`` [m].
+        ``grid`` [m], ``deflection`` [m] and ``moment`` [N m] on it, ``max_deflection`` [m],
+        ``x_max_deflection`` [m], ``max_moment`` (sagging) [N m], ``min_moment`` (hogging) [N m].
 
     Examples
     --------
-    >>> r = train_extremes([0.0], 2.0, 0.25, 1.0)
+    One wheel of 2 N on a unit Winkler beam (EI = 0.25, k = 1: beta = 1): w(0) = P beta/2k,
+    M(0) = P/(4 beta):
+
+    >>> xs = np.linspace(0.0, 12.0, 600)
+    >>> r = train_extremes(xs, winkler_deflection(xs, 1.0, 0.25, 1.0), winkler_moment(xs, 1.0, 0.25, 1.0), [0.0], 2.0)
     >>> float(r["max_deflection"]), float(r["max_moment"])
-    (0.5, 0.25)
+    (1.0, 0.5)
     """
-    positions = np.atleast_1d(np.asarray(positions, dtype=float))
-    beta = float(winkler_beta(bending_stiffness, foundation_modulus))
-    pad = 3.0 * np.pi / beta
-    lo, hi = positions.min() - pad, positions.max() + pad
-    n = int(np.ceil((hi - lo) * beta / (2.0 * np.pi) * points_per_wavelength)) + 1
-    x = np.union1d(np.linspace(lo, hi, n), positions)
-    w = train_deflection(x, positions, axle_loads, bending_stiffness,
-                         foundation_modulus)
-    m = train_moment(x, positions, axle_loads, bending_stiffness,
-                     foundation_modulus)
-    iw, imax, imin = np.argmax(w), np.argmax(m), np.argmin(m)
-    return {"max_deflection": w[iw], "x_max_deflection": x[iw],
-            "max_moment": m[imax], "x_max_moment": x[imax],
-            "min_moment": m[imin], "x_min_moment": x[imin]}
+    x = np.asarray(x, dtype=float)
+    pos = np.atleast_1d(np.asarray(positions, dtype=float))
+    grid = np.union1d(np.linspace(pos[0] - x[-1], pos[-1] + x[-1], n_grid), pos)
+    d = np.abs(grid[:, None] - pos[None, :])
+    inside = d <= x[-1]
+    w = wheel_load * np.where(inside, np.interp(d, x, deflection), 0.0).sum(axis=1)
+    m = wheel_load * np.where(inside, np.interp(d, x, moment), 0.0).sum(axis=1)
+    i = int(np.argmax(w))
+    return {"grid": grid, "deflection": w, "moment": m, "max_deflection": w[i], "x_max_deflection": grid[i],
+            "max_moment": m.max(), "min_moment": m.min()}
 
 
 def bending_stress(moment, section_modulus):
@@ -815,120 +785,3 @@ def mass_for_resonance(stiffness, resonance_frequency):
     """
     return np.asarray(stiffness, dtype=float) / (
         2.0 * np.pi * np.asarray(resonance_frequency, dtype=float)) ** 2
-
-
-# ---------------------------------------------------------------------------
-# Checks
-# ---------------------------------------------------------------------------
-
-
-def check_max(name, value, limit, unit=""):
-    r"""Generic check ``value <= limit``.
-
-    Parameters
-    ----------
-    name : str
-        Check identifier.
-    value : float
-        Computed value [SI].
-    limit : float
-        Allowed maximum [same unit].
-    unit : str, optional
-        Unit label used in the reason string.
-
-    Returns
-    -------
-    CheckResult
-
-    Examples
-    --------
-    >>> check_max("x", 1.0, 2.0, "m").passed
-    True
-    """
-    value, limit = float(value), float(limit)
-    passed = bool(value <= limit)
-    rel = "<=" if passed else ">"
-    reason = f"{name} = {value:.4g} {unit} {rel} limit {limit:.4g} {unit}".replace("  ", " ")
-    return CheckResult(name, value, limit, passed, reason)
-
-
-def check_deflection(deflection, limit):
-    r"""Rail deflection check (safety and ride comfort, §4 of [1]_).
-
-    Parameters
-    ----------
-    deflection : float
-        Maximum static rail deflection [m].
-    limit : float
-        Allowed deflection [m].
-
-    Returns
-    -------
-    CheckResult
-
-    Examples
-    --------
-    >>> check_deflection(0.004, 0.003).passed
-    False
-    """
-    return check_max("rail_deflection", deflection, limit, "m")
-
-
-def check_bending_stress(stress, allowable):
-    r"""Rail bending stress check, :math:`|\sigma| \le \sigma_{allow}`.
-
-    Parameters
-    ----------
-    stress : float
-        Extreme-fibre stress from :func:`bending_stress` [Pa].
-    allowable : float
-        Allowable stress [Pa].
-
-    Returns
-    -------
-    CheckResult
-
-    Examples
-    --------
-    >>> check_bending_stress(-1.0e8, 1.5e8).passed
-    True
-    """
-    return check_max("rail_bending_stress", abs(float(stress)), allowable, "Pa")
-
-
-def check_resonance_band(frequency, f_min=8.0, f_max=25.0):
-    r"""Resonance in the recommended band, 8 to 25 Hz (§4 of [1]_).
-
-    Below 8 Hz the static-load passage (§3.7) may be amplified; above 25 Hz
-    the 31.5 Hz octave band may be amplified.
-
-    Parameters
-    ----------
-    frequency : float
-        Rigid-body resonance of slab or ties on their supports [Hz].
-    f_min, f_max : float
-        Band edges [Hz].
-
-    Returns
-    -------
-    CheckResult
-        ``limit`` is the nearest band edge.
-
-    Examples
-    --------
-    >>> r = check_resonance_band(30.0)
-    >>> r.passed, r.limit
-    (False, 25.0)
-    """
-    f = float(frequency)
-    if f < f_min:
-        return CheckResult("resonance_band", f, float(f_min), False,
-                           f"resonance {f:.4g} Hz below {f_min:g} Hz: static-load "
-                           "passage frequencies may be amplified (§4)")
-    if f > f_max:
-        return CheckResult("resonance_band", f, float(f_max), False,
-                           f"resonance {f:.4g} Hz above {f_max:g} Hz: the 31.5 Hz "
-                           "octave band may be amplified (§4)")
-    edge = float(f_min if f - f_min < f_max - f else f_max)
-    return CheckResult("resonance_band", f, edge, True,
-                       f"resonance {f:.4g} Hz within {f_min:g}-{f_max:g} Hz (§4)")

@@ -47,7 +47,7 @@ def test_force_spectrum_vs_independent_quadpack(fixture, freqs, request):
     for i, fi in enumerate(f):
         w = np.array([2 * np.pi * fi])
 
-        def g(k):
+        def g(k, w=w):
             _, wn = se._response(rail, slab, modes, np.array([k]), w)
             return ks2 * slab.width / np.pi * np.sum(np.abs(wn) ** 2)
 
@@ -235,7 +235,7 @@ def test_coupled_receptance_vs_independent_quadpack(case2):
     for fi in (9.9, 206.1):
         w = np.array([2 * np.pi * fi])
 
-        def g(k, part):
+        def g(k, part, w=w):
             return part(se._response(rail, slab, m, np.array([k]), w)[0][0])
 
         bp = np.r_[se._breakpoints(rail, slab, m, w, kt)[0], np.inf]

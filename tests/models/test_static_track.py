@@ -93,8 +93,10 @@ def test_train_extremes_isolated_axles(rail_a):
     # axles 50 m apart (>> 1/beta = 0.96 m): each acts alone
     ei, k = rail_a
     q = 120e3
-    r = st.train_extremes([0.0, 50.0], q, ei, k)
     beta = (k / (4 * ei)) ** 0.25
+    xs = np.linspace(0.0, 12.0 / beta, 20001)
+    r = st.train_extremes(xs, st.winkler_deflection(xs, 1.0, ei, k), st.winkler_moment(xs, 1.0, ei, k),
+                          [0.0, 50.0], q / 2, n_grid=200001)
     assert r["max_deflection"] == pytest.approx(q / 2 * beta / (2 * k), rel=1e-9)
     assert r["max_moment"] == pytest.approx(q / 2 / (4 * beta), rel=1e-9)
     assert r["min_moment"] == pytest.approx(-q / 2 / (4 * beta) * math.exp(-math.pi / 2),
@@ -105,7 +107,9 @@ def test_train_extremes_bogie_exceeds_single(rail_a):
     ei, k = rail_a
     a = (6 + 10 / 12) * FT
     pos = st.axle_positions(a, 45 * FT, 60 * FT, 2)
-    r = st.train_extremes(pos, 120e3, ei, k)
+    beta = (k / (4 * ei)) ** 0.25
+    xs = np.union1d(np.linspace(0.0, 12.0 / beta, 2001), [a])
+    r = st.train_extremes(xs, st.winkler_deflection(xs, 1.0, ei, k), st.winkler_moment(xs, 1.0, ei, k), pos, 60e3)
     single = st.winkler_deflection(0.0, 60e3, ei, k)
     expected = single + st.winkler_deflection(a, 60e3, ei, k)
     # the maximum lies under an axle or between the two axles of a truck
@@ -244,14 +248,3 @@ def test_mass_for_resonance_appendix_a(case1):
     _, slab = case1
     m = st.mass_for_resonance(slab.support_stiffness, 62.8 / (2 * math.pi))
     assert m == pytest.approx(150 * 0.45359237 / FT**2, rel=1e-12)  # 150 lb/ft^2
-
-
-def test_checks():
-    r = st.check_deflection(0.004, 0.005)
-    assert r.passed and r.name == "rail_deflection" and r.limit == 0.005
-    assert not st.check_bending_stress(-2e8, 1.5e8).passed
-    assert st.check_resonance_band(8.0).passed
-    assert st.check_resonance_band(25.0).passed
-    low = st.check_resonance_band(7.9)
-    assert not low.passed and low.limit == 8.0 and "static-load" in low.reason
-    assert not st.check_resonance_band(25.1).passed

@@ -3,9 +3,9 @@
 import numpy as np
 from numpy.testing import assert_allclose
 
-from reportgen.analysis.ties import tie_modes
-from reportgen.models import slab_exact, strip_modes
-from reportgen.models.parameters import SlabParameters
+from reportgen.models import slab_exact
+from reportgen.models.track import TieSection
+from reportgen.models.track.modes import tie_cross_modes
 
 
 def test_translation_only_is_the_rigid_chain(case1):
@@ -24,9 +24,9 @@ def test_tie_modes_are_free_free_beam_modes(case1):
     # Cross-modes of the smeared ties: free-free beam, gamma L = 4.7300, 7.8532 (Blevins Table 8-1)
     # after two rigid modes; modal bending D_y gamma^4 independent of kx.
     _, slab = case1
-    ties = SlabParameters(slab.mass_per_area, slab.bending_stiffness, slab.width, 0.15,
-                          slab.support_stiffness, 0.1, slab.rail_position)
-    modes, g4, psi = tie_modes(ties)
+    ties = TieSection(slab.mass_per_area, slab.bending_stiffness, slab.width, 0.15, 0.6, 0.3, 500.0)
+    modes = tie_cross_modes(ties, slab.rail_position)
+    g4, psi = modes.gamma4, modes.psi
     gl = np.abs(g4[:4]) ** 0.25 * slab.width
     assert_allclose(gl[:2], 0.0, atol=1e-3)
     assert_allclose(gl[2:4], [4.7300, 7.8532], rtol=2e-4)

@@ -1,0 +1,145 @@
+"""Scenario -> the typed parts of the design, built once (SI).
+
+:func:`build_parts` reads the scenario's ``track`` block once; every analysis
+then takes the parts (:class:`DesignParts`, :class:`~reportgen.models.track.TrackAssembly`),
+never the scenario.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from reportgen.models import sdof
+from reportgen.models.static_track import air_layer_stiffness
+from reportgen.models.track import Fastener, Rail, StripSection, Support, TieSection, TrackAssembly
+from reportgen.scenario import Scenario
+
+
+@dataclass(frozen=True)
+class SupportDamping:
+    """Support damping: solid (loss factor, eq. 2.47) or viscous (damping ratio, eq. 2.49), constant or a table (§4).
+
+    ``frequency_hz`` is empty for a constant; a table is interpolated linearly in
+    log-frequency and held constant outside its range.
+    """
+
+    kind: Literal["solid", "viscous"]
+    values: tuple[float, ...]
+    frequency_hz: tuple[float, ...] = ()
+
+    @property
+    def from_table(self) -> bool:
+        return bool(self.frequency_hz)
+
+    def on_grid(self, f: np.ndarray) -> np.ndarray:
+        """Loss factor or damping ratio [-] at the frequencies ``f`` [Hz]."""
+        if not self.frequency_hz:
+            return np.full_like(f, self.values[0])
+        return np.interp(np.log(f), np.log(list(self.frequency_hz)), list(self.values))
+
+    def loss_factor(self) -> float:
+        """The constant loss factor the wavenumber-domain models take: eta, or 2 zeta (eq. 2.48) [-]."""
+        if self.from_table:
+            raise ValueError("a frequency-dependent damping table is not supported by the full floating-slab model")
+        return self.values[0] if self.kind == "solid" else 2.0 * self.values[0]
+
+
+@dataclass(frozen=True)
+class DesignParts:
+    """What every analysis needs of the scenario's track, in SI, computed once.
+
+    Attributes
+    ----------
+    mass_per_area : float
+        Mass of the floating element per area (slab, or ties smeared) [kg/m^2].
+    width : float or None
+        Its width across the track [m] (slab width or tie length).
+    pad_stiffness_per_area, air_stiffness_per_area : float
+        Supports and enclosed air layer [N/m^3].
+    damping : SupportDamping
+    track : TrackAssembly or None
+        The assembly of the full models (None without a rail: SDOF model only).
+    section_modulus : float or None
+        Rail section modulus for the stress check [m^3].
+    """
+
+    mass_per_area: float
+    width: float | None
+    pad_stiffness_per_area: float
+    air_stiffness_per_area: float
+    damping: SupportDamping
+    track: TrackAssembly | None
+    section_modulus: float | None
+
+    @property
+    def support_stiffness_per_area(self) -> float:
+        """K_s [N/m^3]: pads plus enclosed air (§2.2, §4)."""
+        return self.pad_stiffness_per_area + self.air_stiffness_per_area
+
+
+def support_damping(sc: Scenario) -> SupportDamping:
+    """The scenario's support damping model."""
+    d = sc.track.support.damping
+    if d.loss_factor is not None:
+        return SupportDamping("solid", (d.loss_factor,))
+    if d.damping_ratio is not None:
+        return SupportDamping("viscous", (d.damping_ratio,))
+    fs = tuple(p.frequency.si for p in d.table)
+    if d.table[0].loss_factor is not None:
+        return SupportDamping("solid", tuple(p.loss_factor for p in d.table), fs)
+    return SupportDamping("viscous", tuple(p.damping_ratio for p in d.table), fs)
+
+
+def air_stiffness_per_area(sc: Scenario) -> float:
+    """Stiffness of the enclosed air layer gamma p0/d [N/m^3] (0 if no ``support.air_gap``)."""
+    gap = sc.track.support.air_gap
+    return 0.0 if gap is None else float(air_layer_stiffness(gap.si))
+
+
+def pad_stiffness_per_area(sc: Scenario) -> float:
+    """Stiffness of the supports themselves [N/m^3] from whichever description the scenario gives (eq. 2.5b inverted)."""
+    sup, tr = sc.track.support, sc.track
+    m = tr.mass_per_area_si
+    if sup.stiffness_per_area is not None:
+        return sup.stiffness_per_area.si
+    if sup.stiffness_per_length is not None:
+        return sup.stiffness_per_length.si / tr.width_si
+    if sup.stiffness_per_tie is not None:
+        return sup.stiffness_per_tie.si / (tr.ties.length.si * tr.ties.spacing.si)
+    if sup.resonance_frequency is not None:
+        return m * (2.0 * np.pi * sup.resonance_frequency.si) ** 2
+    f0 = float(sdof.resonance_from_static_deflection(sup.static_deflection.si))
+    return m * (2.0 * np.pi * f0) ** 2
+
+
+def _track(sc: Scenario, ks: float, damping: SupportDamping) -> TrackAssembly | None:
+    tr = sc.track
+    r = tr.rail
+    if r is None:
+        return None
+    ei = r.bending_stiffness_si
+    f = r.fastener
+    kr = f.stiffness_per_length.si if f.stiffness_per_length is not None else f.kappa1.si * ei
+    rail = Rail(r.mass_per_length.si, ei, Fastener(kr, f.loss_factor), r.position.si)
+    support = Support(ks, damping.loss_factor())
+    if tr.ties is not None:
+        t = tr.ties
+        section: StripSection | TieSection = TieSection(
+            t.mass_per_area_si, t.cross_bending_stiffness_per_length_si, t.length.si, t.poisson_ratio,
+            t.spacing.si, t.width.si, t.mass_si)
+    else:
+        s = tr.slab
+        section = StripSection(s.mass_per_area_si, s.bending_stiffness_si, s.width.si, s.poisson_ratio)
+    return TrackAssembly(section, (rail,), support)
+
+
+def build_parts(sc: Scenario) -> DesignParts:
+    """Read the scenario's track once into :class:`DesignParts`."""
+    pad, air = pad_stiffness_per_area(sc), air_stiffness_per_area(sc)
+    damping = support_damping(sc)
+    z = sc.track.rail.section_modulus if sc.track.rail is not None else None
+    return DesignParts(sc.track.mass_per_area_si, sc.track.width_si, pad, air, damping,
+                       _track(sc, pad + air, damping), None if z is None else z.si)
