@@ -7,6 +7,7 @@ The returned dictionary is the ``results.json`` contract documented in
 from __future__ import annotations
 
 import platform
+from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
 
@@ -21,7 +22,8 @@ from reportgen.analysis import static as static_analysis
 from reportgen.analysis import ties as ties_analysis
 from reportgen.analysis.common import as_list, frequency_grid, scenario_inputs
 from reportgen.analysis.parts import DesignParts, build_parts
-from reportgen.scenario import Scenario, sha256_text
+from reportgen.models.track import TrackAssembly
+from reportgen.scenario import Excitation, Scenario, sha256_text
 
 RESULTS_SCHEMA_VERSION = 1
 
@@ -43,14 +45,24 @@ def software_versions() -> dict[str, str]:
     return dict(_versions())
 
 
+def _compute_ties(track: TrackAssembly, f: np.ndarray, excitation: Excitation | None, full: bool) -> dict[str, Any]:
+    return ties_analysis.compute_ties(track, f, excitation)  # one size for reports and sweeps
+
+
+def _compute_slab(track: TrackAssembly, f: np.ndarray, excitation: Excitation | None, full: bool) -> dict[str, Any]:
+    return slab_analysis.compute_slab(track, f, excitation, full=full)
+
+
+#: ``track.system`` -> the analysis of its full (wavenumber-domain) model.
+FULL_MODELS: dict[str, Callable[[TrackAssembly, np.ndarray, Excitation | None, bool], dict[str, Any]]] = {
+    "floating_slab": _compute_slab, "floating_ties": _compute_ties}
+
+
 def _full_model(parts: DesignParts, f: np.ndarray, sc: Scenario, full: bool) -> tuple[str, dict[str, Any]] | None:
     """The full wavenumber-domain analysis of the design's track (None without a rail)."""
-    track = parts.track
-    if track is None:
+    if parts.track is None:
         return None
-    if track.system == "floating_ties":
-        return track.system, ties_analysis.compute_ties(track, f, sc.excitation)
-    return track.system, slab_analysis.compute_slab(track, f, sc.excitation, full=full)
+    return sc.track.system, FULL_MODELS[sc.track.system](parts.track, f, sc.excitation, full)
 
 
 def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> dict[str, Any]:

@@ -24,6 +24,9 @@ from pydantic import (
     ValidationError,
     WithJsonSchema,
     BeforeValidator,
+    Discriminator,
+    Tag,
+    WrapValidator,
     model_validator,
 )
 
@@ -169,13 +172,13 @@ class Damping(_Strict):
 class Slab(_Strict):
     """The floating slab (Fig. 2.1). Mass per area or per length (then width is needed)."""
 
-    mass_per_area: Optional[MassPerArea] = None
-    mass_per_length: Optional[MassPerLength] = None
-    width: Optional[Length] = None
-    thickness: Optional[Length] = None
-    youngs_modulus: Optional[Modulus] = None
-    bending_stiffness: Optional[PlateBendingStiffness] = None
-    poisson_ratio: Optional[Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)]] = None
+    mass_per_area: MassPerArea | None = None
+    mass_per_length: MassPerLength | None = None
+    width: Length | None = None
+    thickness: Length | None = None
+    youngs_modulus: Modulus | None = None
+    bending_stiffness: PlateBendingStiffness | None = None
+    poisson_ratio: Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)] | None = None
 
     @model_validator(mode="after")
     def _mass(self):
@@ -195,7 +198,7 @@ class Slab(_Strict):
         return self.mass_per_length.si / self.width.si
 
     @property
-    def bending_stiffness_si(self) -> Optional[float]:
+    def bending_stiffness_si(self) -> float | None:
         """D = E h^3 / 12 [N m] (Poisson factor neglected, as in the 1975 report)."""
         if self.bending_stiffness is not None:
             return self.bending_stiffness.si
@@ -207,12 +210,12 @@ class Slab(_Strict):
 class Support(_Strict):
     """Slab supports: stiffness per area or per length, or the rigid-slab resonance."""
 
-    stiffness_per_area: Optional[StiffnessPerArea] = None
-    stiffness_per_length: Optional[StiffnessPerLength] = None
-    stiffness_per_tie: Optional[Stiffness] = Field(default=None, description="pad stiffness under one tie (floating ties)")
-    resonance_frequency: Optional[Frequency] = None
-    static_deflection: Optional[Length] = None
-    air_gap: Optional[Length] = Field(default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)")
+    stiffness_per_area: StiffnessPerArea | None = None
+    stiffness_per_length: StiffnessPerLength | None = None
+    stiffness_per_tie: Stiffness | None = Field(default=None, description="pad stiffness under one tie (floating ties)")
+    resonance_frequency: Frequency | None = None
+    static_deflection: Length | None = None
+    air_gap: Length | None = Field(default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)")
     damping: Damping
 
     @model_validator(mode="after")
@@ -228,8 +231,8 @@ class Support(_Strict):
 class Fastener(_Strict):
     """Resilient rail fasteners, smeared per unit length of rail (Fig. 2.1)."""
 
-    stiffness_per_length: Optional[StiffnessPerLength] = None
-    kappa1: Optional[PerLength4] = None
+    stiffness_per_length: StiffnessPerLength | None = None
+    kappa1: PerLength4 | None = None
     loss_factor: LossFactor
 
     @model_validator(mode="after")
@@ -242,11 +245,11 @@ class Rail(_Strict):
     """One rail (Fig. 2.1). Needed by the full floating-slab and floating-tie models."""
 
     mass_per_length: MassPerLength
-    bending_stiffness: Optional[BendingStiffness] = None
-    youngs_modulus: Optional[Modulus] = None
-    second_moment_of_area: Optional[SecondMoment] = None
+    bending_stiffness: BendingStiffness | None = None
+    youngs_modulus: Modulus | None = None
+    second_moment_of_area: SecondMoment | None = None
     position: Length = Field(description="y0, distance of the rail from the slab edge")
-    section_modulus: Optional[SectionModulus] = Field(default=None, description="rail section modulus for the bending stress check")
+    section_modulus: SectionModulus | None = Field(default=None, description="rail section modulus for the bending stress check")
     fastener: Fastener
 
     @model_validator(mode="after")
@@ -271,11 +274,11 @@ class Ties(_Strict):
     length: Length = Field(description="tie length across the track")
     width: Length = Field(description="tie width along the track")
     spacing: Length = Field(description="tie spacing along the track, centre to centre")
-    mass: Optional[Mass] = Field(default=None, description="mass of one tie")
-    density: Optional[Density] = None
-    depth: Optional[Length] = None
-    bending_stiffness: Optional[BendingStiffness] = Field(default=None, description="cross-track bending stiffness EI of one tie")
-    youngs_modulus: Optional[Modulus] = Field(default=None, description="with depth: EI = E width depth^3 / 12")
+    mass: Mass | None = Field(default=None, description="mass of one tie")
+    density: Density | None = None
+    depth: Length | None = None
+    bending_stiffness: BendingStiffness | None = Field(default=None, description="cross-track bending stiffness EI of one tie")
+    youngs_modulus: Modulus | None = Field(default=None, description="with depth: EI = E width depth^3 / 12")
     poisson_ratio: Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)] = 0.15
 
     @model_validator(mode="after")
@@ -315,42 +318,32 @@ class Ties(_Strict):
         return self.bending_stiffness_si / self.spacing.si
 
 
-class Track(_Strict):
-    """The track system. ``slab`` + ``support`` for the SDOF model; add ``rail``
-    (and slab stiffness, width, Poisson ratio) for the full floating-slab model."""
+def _check_rail_inside(rail: Rail, length: Q, what: str) -> None:
+    if not rail.position.si < length.si:
+        raise ValueError(f"expected rail.position inside the {what} ({length.given}), got {rail.position.given!r}")
 
-    system: Literal["floating_slab", "floating_ties"] = "floating_slab"
-    slab: Optional[Slab] = None
-    ties: Optional[Ties] = None
+
+class FloatingSlabTrack(_Strict):
+    """A floating slab (``system: floating_slab``, the default). ``slab`` + ``support`` for the
+    SDOF model; add ``rail`` (and slab stiffness, width, Poisson ratio) for the full floating-slab model."""
+
+    system: Literal["floating_slab"] = "floating_slab"
+    slab: Slab
     support: Support
-    rail: Optional[Rail] = None
+    rail: Rail | None = None
 
     @property
     def mass_per_area_si(self) -> float:
-        """Mass per unit area of the floating element [kg/m^2] (slab, or ties smeared)."""
-        return self.slab.mass_per_area_si if self.system == "floating_slab" else self.ties.mass_per_area_si
+        """Mass per unit area of the slab [kg/m^2]."""
+        return self.slab.mass_per_area_si
 
     @property
-    def width_si(self) -> Optional[float]:
-        """Width L of the floating element across the track [m] (slab width or tie length)."""
-        if self.system == "floating_ties":
-            return self.ties.length.si
+    def width_si(self) -> float | None:
+        """Slab width L [m] (None if not given)."""
         return self.slab.width.si if self.slab.width is not None else None
 
     @model_validator(mode="after")
     def _full(self):
-        if self.system == "floating_ties":
-            if self.ties is None or self.slab is not None:
-                raise ValueError("expected a ties block and no slab block for system floating_ties")
-            if self.rail is None:
-                raise ValueError("expected a rail block for system floating_ties")
-            if self.support.damping.table is not None:
-                raise ValueError("expected a constant support loss_factor or damping_ratio for floating ties")
-            if not self.rail.position.si < self.ties.length.si:
-                raise ValueError(f"expected rail.position inside the tie length ({self.ties.length.given}), got {self.rail.position.given!r}")
-            return self
-        if self.slab is None or self.ties is not None:
-            raise ValueError("expected a slab block (and no ties block) for system floating_slab")
         if self.support.stiffness_per_tie is not None:
             raise ValueError("expected support.stiffness_per_tie only with system floating_ties")
         if self.support.stiffness_per_length is not None and self.slab.width is None:
@@ -364,9 +357,72 @@ class Track(_Strict):
             if self.support.damping.table is not None:
                 raise ValueError("expected a constant support loss_factor or damping_ratio for the full floating-slab model "
                                  "(a frequency-dependent damping table is supported by the SDOF model only)")
-            if not self.rail.position.si < self.slab.width.si:
-                raise ValueError(f"expected rail.position inside the slab width ({self.slab.width.given}), got {self.rail.position.given!r}")
+            _check_rail_inside(self.rail, self.slab.width, "slab width")
         return self
+
+
+class FloatingTiesTrack(_Strict):
+    """Floating ties (``system: floating_ties``, §2.10): ties on pads, a rail on fasteners on the ties."""
+
+    system: Literal["floating_ties"]
+    ties: Ties
+    support: Support
+    rail: Rail
+
+    @property
+    def mass_per_area_si(self) -> float:
+        """Mass per unit area of the ties smeared along the track [kg/m^2]."""
+        return self.ties.mass_per_area_si
+
+    @property
+    def width_si(self) -> float:
+        """Tie length L across the track [m]."""
+        return self.ties.length.si
+
+    @model_validator(mode="after")
+    def _full(self):
+        if self.support.damping.table is not None:
+            raise ValueError("expected a constant support loss_factor or damping_ratio for floating ties")
+        _check_rail_inside(self.rail, self.ties.length, "tie length")
+        return self
+
+
+#: ``track.system`` -> its model (the tags of the :data:`Track` union).
+TRACK_SYSTEMS: dict[str, type[BaseModel]] = {"floating_slab": FloatingSlabTrack, "floating_ties": FloatingTiesTrack}
+
+
+def _track_system(v: Any) -> str:
+    if isinstance(v, dict):
+        return str(v.get("system", "floating_slab"))
+    return getattr(v, "system", "floating_slab")
+
+
+def _untagged_track(v: Any, handler: Any) -> Any:
+    """Validate one member of the track union; locations stay ``track.<field>`` (no union tag)."""
+    if isinstance(v, dict) and _track_system(v) not in TRACK_SYSTEMS:
+        expected = " or ".join(repr(k) for k in TRACK_SYSTEMS)
+        raise ValidationError.from_exception_data("Track", [{"type": "literal_error", "loc": ("system",),
+                                                             "input": v["system"], "ctx": {"expected": expected}}])
+    try:
+        return handler(v)
+    except ValidationError as exc:
+        errors = []
+        for e in exc.errors(include_url=False):
+            loc = e["loc"][1:] if e["loc"] and e["loc"][0] in TRACK_SYSTEMS else e["loc"]
+            errors.append({"type": e["type"], "loc": loc, "input": e["input"], **({"ctx": e["ctx"]} if "ctx" in e else {})})
+        try:
+            untagged = ValidationError.from_exception_data(exc.title, errors)
+        except Exception:  # pragma: no cover - an error type that cannot be rebuilt: keep the original
+            raise exc from None
+        raise untagged from None
+
+
+#: The track: a pydantic union discriminated by ``system`` (default ``floating_slab``).
+Track = Annotated[
+    Annotated[FloatingSlabTrack, Tag("floating_slab")] | Annotated[FloatingTiesTrack, Tag("floating_ties")],
+    Discriminator(_track_system),
+    WrapValidator(_untagged_track),
+]
 
 
 class Train(_Strict):

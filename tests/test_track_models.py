@@ -141,3 +141,21 @@ def test_every_check_entry_has_the_same_shape(case1, ties):
     for res in (case1, ties):
         for c in res["checks"]:
             assert list(c) == ["id", "title", "value", "unit", "limit", "passed", "reason"], c["id"]
+
+
+def test_track_system_is_a_discriminated_union():
+    # track.system selects the model class; errors are located without the union tag
+    from reportgen.scenario import FloatingSlabTrack, FloatingTiesTrack, ScenarioError, load_text
+
+    slab_text = open("scenarios/manning1975_case1.yaml", encoding="utf-8").read()
+    ties_text = open("scenarios/manning1975_ties.yaml", encoding="utf-8").read()
+    assert "system:" not in slab_text  # the default
+    assert isinstance(load_text(slab_text, "a.yaml").track, FloatingSlabTrack)
+    assert isinstance(load_text(ties_text, "b.yaml").track, FloatingTiesTrack)
+    with pytest.raises(ScenarioError) as e:
+        load_text(ties_text.replace("system: floating_ties", "system: floating_tie"), "b.yaml")
+    assert e.value.path == "track.system"
+    assert e.value.message == "expected 'floating_slab' or 'floating_ties', got 'floating_tie'"
+    with pytest.raises(ScenarioError) as e:
+        load_text(ties_text.replace("  ties:\n", "  ties:\n    colour: red\n"), "b.yaml")
+    assert e.value.path == "track.ties.colour" and e.value.message.startswith("unknown field")

@@ -7,15 +7,16 @@ never the scenario.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
 from reportgen.models import sdof
 from reportgen.models.static_track import air_layer_stiffness
 from reportgen.models.track import Fastener, Rail, StripSection, Support, TieSection, TrackAssembly
-from reportgen.scenario import Scenario
+from reportgen.scenario import FloatingSlabTrack, FloatingTiesTrack, Scenario
 
 
 @dataclass(frozen=True)
@@ -87,10 +88,11 @@ def support_damping(sc: Scenario) -> SupportDamping:
         return SupportDamping("solid", (d.loss_factor,))
     if d.damping_ratio is not None:
         return SupportDamping("viscous", (d.damping_ratio,))
-    fs = tuple(p.frequency.si for p in d.table)
-    if d.table[0].loss_factor is not None:
-        return SupportDamping("solid", tuple(p.loss_factor for p in d.table), fs)
-    return SupportDamping("viscous", tuple(p.damping_ratio for p in d.table), fs)
+    table = d.table or []
+    fs = tuple(p.frequency.si for p in table)
+    if table[0].loss_factor is not None:
+        return SupportDamping("solid", tuple(float(p.loss_factor or 0.0) for p in table), fs)
+    return SupportDamping("viscous", tuple(float(p.damping_ratio or 0.0) for p in table), fs)
 
 
 def air_stiffness_per_area(sc: Scenario) -> float:
@@ -108,11 +110,29 @@ def pad_stiffness_per_area(sc: Scenario) -> float:
     if sup.stiffness_per_length is not None:
         return sup.stiffness_per_length.si / tr.width_si
     if sup.stiffness_per_tie is not None:
+        assert isinstance(tr, FloatingTiesTrack)  # validated: only with floating ties
         return sup.stiffness_per_tie.si / (tr.ties.length.si * tr.ties.spacing.si)
     if sup.resonance_frequency is not None:
         return m * (2.0 * np.pi * sup.resonance_frequency.si) ** 2
     f0 = float(sdof.resonance_from_static_deflection(sup.static_deflection.si))
     return m * (2.0 * np.pi * f0) ** 2
+
+
+def _strip_section(tr: FloatingSlabTrack) -> StripSection:
+    s = tr.slab
+    assert s.width is not None and s.bending_stiffness_si is not None and s.poisson_ratio is not None  # validated
+    return StripSection(s.mass_per_area_si, s.bending_stiffness_si, s.width.si, s.poisson_ratio)
+
+
+def _tie_section(tr: FloatingTiesTrack) -> TieSection:
+    t = tr.ties
+    return TieSection(t.mass_per_area_si, t.cross_bending_stiffness_per_length_si, t.length.si, t.poisson_ratio,
+                      t.spacing.si, t.width.si, t.mass_si)
+
+
+#: ``track.system`` -> the cross-section of its full model.
+SECTIONS: dict[str, Callable[[Any], StripSection | TieSection]] = {
+    "floating_slab": _strip_section, "floating_ties": _tie_section}
 
 
 def _track(sc: Scenario, ks: float, damping: SupportDamping) -> TrackAssembly | None:
@@ -124,16 +144,7 @@ def _track(sc: Scenario, ks: float, damping: SupportDamping) -> TrackAssembly | 
     f = r.fastener
     kr = f.stiffness_per_length.si if f.stiffness_per_length is not None else f.kappa1.si * ei
     rail = Rail(r.mass_per_length.si, ei, Fastener(kr, f.loss_factor), r.position.si)
-    support = Support(ks, damping.loss_factor())
-    if tr.ties is not None:
-        t = tr.ties
-        section: StripSection | TieSection = TieSection(
-            t.mass_per_area_si, t.cross_bending_stiffness_per_length_si, t.length.si, t.poisson_ratio,
-            t.spacing.si, t.width.si, t.mass_si)
-    else:
-        s = tr.slab
-        section = StripSection(s.mass_per_area_si, s.bending_stiffness_si, s.width.si, s.poisson_ratio)
-    return TrackAssembly(section, (rail,), support)
+    return TrackAssembly(SECTIONS[tr.system](tr), (rail,), Support(ks, damping.loss_factor()))
 
 
 def build_parts(sc: Scenario) -> DesignParts:

@@ -3,6 +3,7 @@ mass for a target resonance, support stiffness with entrained air."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -10,7 +11,8 @@ import numpy as np
 from reportgen.analysis import checks
 from reportgen.analysis.parts import DesignParts
 from reportgen.models import static_track
-from reportgen.models.track import TieSection, TrackAssembly
+from reportgen.models.parameters import RailParameters
+from reportgen.models.track import StripSection, Support, TieSection
 from reportgen.scenario import Limits, Train
 
 #: Distances from a wheel at which the single-load influence lines are tabulated,
@@ -18,28 +20,32 @@ from reportgen.scenario import Limits, Train
 INFLUENCE_EXTENT = 12.0
 
 
-def _influence(track: TrackAssembly, pad_stiffness_per_area: float):
-    """Single-wheel influence lines w(x)/P [m/N] and M(x)/P [m] of one rail, and a label."""
-    rail, sec = track.rail.parameters(), track.section
-    if isinstance(sec, TieSection):
-        k_pad = pad_stiffness_per_area * sec.width * sec.spacing
-        k = float(static_track.floating_tie_foundation_modulus(rail.fastener_stiffness, k_pad, sec.spacing))
-        beta = float(static_track.winkler_beta(rail.bending_stiffness, k))
-        x = np.linspace(0.0, INFLUENCE_EXTENT / beta, 600)
-        w = static_track.winkler_deflection(x, 1.0, rail.bending_stiffness, k)
-        m = static_track.winkler_moment(x, 1.0, rail.bending_stiffness, k)
-        return x, w, m, ("rail on fastener and tie pad in series (Hetényi beam on elastic foundation); "
-                         "each rail carries half the pad of a tie"), {"foundation_modulus_n_per_m2": k, "beta_per_m": beta}
-    _, slab = track.kernel()
-    k_s = slab.support_stiffness
-    # two-layer model: rail on fasteners on a slab beam (D L) on its supports; each rail acts on half the slab
+def _tie_influence(rail: RailParameters, sec: TieSection, support: Support, pad_stiffness_per_area: float):
+    """Rail on fastener and tie pad in series: a Hetényi beam on a Winkler foundation."""
+    k_pad = pad_stiffness_per_area * sec.width * sec.spacing
+    k = float(static_track.floating_tie_foundation_modulus(rail.fastener_stiffness, k_pad, sec.spacing))
+    beta = float(static_track.winkler_beta(rail.bending_stiffness, k))
+    x = np.linspace(0.0, INFLUENCE_EXTENT / beta, 600)
+    w = static_track.winkler_deflection(x, 1.0, rail.bending_stiffness, k)
+    m = static_track.winkler_moment(x, 1.0, rail.bending_stiffness, k)
+    return x, w, m, ("rail on fastener and tie pad in series (Hetényi beam on elastic foundation); "
+                     "each rail carries half the pad of a tie"), {"foundation_modulus_n_per_m2": k, "beta_per_m": beta}
+
+
+def _slab_influence(rail: RailParameters, sec: StripSection, support: Support, pad_stiffness_per_area: float):
+    """Two-layer model: rail on fasteners on a slab beam (D L) on its supports; each rail acts on half the slab."""
     beta = float(static_track.winkler_beta(rail.bending_stiffness, rail.fastener_stiffness))
     x = np.linspace(0.0, INFLUENCE_EXTENT / beta * 4.0, 800)
-    args = (rail.bending_stiffness, rail.fastener_stiffness, slab.bending_stiffness, slab.width, k_s)
+    args = (rail.bending_stiffness, rail.fastener_stiffness, sec.bending_stiffness, sec.width, support.stiffness_per_area)
     w = static_track.two_layer_rail_deflection(x, 1.0, *args)
     m = static_track.two_layer_rail_moment(x, 1.0, *args)
     return x, w, m, ("two-layer model: rail on fasteners on the slab as a beam (D L) on its supports; "
                      "each rail acts on half the slab width"), {"beta_rail_on_fasteners_per_m": beta}
+
+
+#: Section type -> its single-wheel influence lines w(x)/P [m/N], M(x)/P [m], a label and extra data.
+INFLUENCE: dict[type, Callable[..., tuple[np.ndarray, np.ndarray, np.ndarray, str, dict[str, float]]]] = {
+    TieSection: _tie_influence, StripSection: _slab_influence}
 
 
 def compute_static(parts: DesignParts, train: Train | None, limits: Limits) -> dict[str, Any] | None:
@@ -57,7 +63,10 @@ def compute_static(parts: DesignParts, train: Train | None, limits: Limits) -> d
     t = train
     if parts.track is None or t is None or t.axle_load is None:
         return out if len(out) > 2 else None
-    x, w1, m1, model, extra = _influence(parts.track, parts.pad_stiffness_per_area)
+    tr = parts.track
+    assert tr.support is not None  # a floating section
+    x, w1, m1, model, extra = INFLUENCE[type(tr.section)](tr.rail.parameters(), tr.section, tr.support,
+                                                          parts.pad_stiffness_per_area)
     pos = static_track.axle_positions(t.axle_spacing.si, t.truck_centres_si, t.car_length.si, t.cars)
     wheel = 0.5 * t.axle_load.si
     r = static_track.train_extremes(x, w1, m1, pos, wheel)

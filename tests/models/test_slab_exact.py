@@ -244,3 +244,60 @@ def test_coupled_receptance_vs_independent_quadpack(case2):
             ref += unit * sum(quad(g, bp[j], bp[j + 1], args=(part,), epsabs=0, epsrel=1e-11, limit=500)[0] for j in range(len(bp) - 1))
         got = se.rail_receptance(rail, slab, [fi], modes=m)[0]
         assert abs(got / (ref / np.pi) - 1) < 1e-6
+
+
+# --- the exact solver on typed track assemblies (reportgen.models.track) ----------------------
+
+
+def _assembly(rail, slab, *, rails=1, foundation=None):
+    from reportgen.models import track as tk
+
+    r = tk.Rail(rail.mass_per_length, rail.bending_stiffness,
+                tk.Fastener(rail.fastener_stiffness, rail.fastener_loss_factor), slab.rail_position)
+    sec = tk.StripSection(slab.mass_per_area, slab.bending_stiffness, slab.width, slab.poisson_ratio)
+    extra = {} if foundation is None else {"foundation": foundation}
+    return tk.TrackAssembly(sec, (r,) * rails, tk.Support(slab.support_stiffness, slab.support_loss_factor), **extra)
+
+
+def test_assembly_is_the_kernel_records(case1):
+    # the assembly carries exactly the Appendix A records of tests/conftest.py (no faked fields)
+    rail, slab = case1
+    assert _assembly(rail, slab).kernel() == (rail, slab)
+    assert _assembly(rail, slab).system == "floating_slab"
+
+
+def test_reference_track_static_limit():
+    # Rail bonded to the floor (the reference track), massless undamped rail, 1 m wide base:
+    # Pi_F/S_q -> 3 kappa1^(1/4)/(8 sqrt(2) L) (integral of 1/(1 + k^4/kappa1)^2, Gradshteyn 3.241.4)
+    from reportgen.models import track as tk
+
+    r = tk.Rail(1e-9, 1.0, tk.Fastener(16.0, 0.0), 0.5)
+    ref = tk.TrackAssembly(tk.BondedSection(1.0), (r,))
+    assert ref.system == "reference" and ref.reference() == ref
+    v = se.track_force_spectrum(ref, [1e-6]).total[0]
+    assert v == pytest.approx(3 * 16.0**0.25 / (8 * np.sqrt(2.0)), rel=1e-6)
+    # its receptance is Hetenyi's static beta/(2k), beta = (k/4EI)^(1/4)
+    rec = se.track_receptance(ref, [1e-6])[0]
+    assert rec.real == pytest.approx((16.0 / 4.0) ** 0.25 / (2 * 16.0), rel=1e-9)
+
+
+def test_several_rails_and_compliant_foundation_are_not_implemented(case1):
+    rail, slab = case1
+
+    class Soft:
+        is_rigid = False
+
+        def receptance(self, xi, omega, y):  # pragma: no cover - never reached
+            raise AssertionError
+
+    with pytest.raises(NotImplementedError, match="issue 9"):
+        se.track_force_spectrum(_assembly(rail, slab, rails=2), [10.0])
+    with pytest.raises(NotImplementedError, match="issue 14"):
+        se.track_receptance(_assembly(rail, slab, foundation=Soft()), [10.0])
+    from reportgen.models import track as tk
+
+    assert isinstance(Soft(), tk.Foundation) and isinstance(tk.RigidFoundation(), tk.Foundation)
+    h = tk.RigidFoundation().receptance([0.0, 1.0, 2.0], [10.0, 10.0, 10.0], np.linspace(0.0, slab.width, 5))
+    assert h.shape == (3, 5, 5) and not h.any()
+    with pytest.raises(ValueError, match="outside the section"):
+        tk.TrackAssembly(tk.BondedSection(1.0), (tk.Rail(1.0, 1.0, tk.Fastener(1.0, 0.1), 2.0),))
