@@ -14,7 +14,7 @@ from __future__ import annotations
 import hashlib
 import math
 from pathlib import Path
-from typing import Annotated, Any, Literal, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Literal, Optional
 
 import yaml
 from pydantic import (
@@ -93,23 +93,42 @@ Number = Annotated[float, BeforeValidator(_finite)]
 LossFactor = Annotated[float, BeforeValidator(_finite), Field(gt=0, le=2, description="solid-damping loss factor [-], 0 < eta <= 2")]
 DampingRatio = Annotated[float, BeforeValidator(_finite), Field(gt=0, lt=1, description="fraction of critical damping [-], 0 < zeta < 1")]
 
-Length = _quantity(units.LENGTH)
-MassPerLength = _quantity(units.MASS_PER_LENGTH)
-MassPerArea = _quantity(units.MASS_PER_AREA)
-Density = _quantity(units.DENSITY)
-Modulus = _quantity(units.MODULUS)
-StiffnessPerLength = _quantity(units.STIFFNESS_PER_LENGTH)
-StiffnessPerArea = _quantity(units.STIFFNESS_PER_AREA)
-BendingStiffness = _quantity(units.BENDING_STIFFNESS)
-PlateBendingStiffness = _quantity(units.PLATE_BENDING_STIFFNESS)
-SecondMoment = _quantity(units.SECOND_MOMENT)
-Frequency = _quantity(units.FREQUENCY)
-PerLength4 = _quantity(units.PER_LENGTH4)
-Force = _quantity(units.FORCE)
-Mass = _quantity(units.MASS)
-Speed = _quantity(units.SPEED)
-SectionModulus = _quantity(units.SECTION_MODULUS)
-Stiffness = _quantity(units.STIFFNESS)
+if TYPE_CHECKING:  # to a type checker each quantity field is a Q (its BeforeValidator parses the text)
+    Length = Q
+    MassPerLength = Q
+    MassPerArea = Q
+    Density = Q
+    Modulus = Q
+    StiffnessPerLength = Q
+    StiffnessPerArea = Q
+    BendingStiffness = Q
+    PlateBendingStiffness = Q
+    SecondMoment = Q
+    Frequency = Q
+    PerLength4 = Q
+    Force = Q
+    Mass = Q
+    Speed = Q
+    SectionModulus = Q
+    Stiffness = Q
+else:
+    Length = _quantity(units.LENGTH)
+    MassPerLength = _quantity(units.MASS_PER_LENGTH)
+    MassPerArea = _quantity(units.MASS_PER_AREA)
+    Density = _quantity(units.DENSITY)
+    Modulus = _quantity(units.MODULUS)
+    StiffnessPerLength = _quantity(units.STIFFNESS_PER_LENGTH)
+    StiffnessPerArea = _quantity(units.STIFFNESS_PER_AREA)
+    BendingStiffness = _quantity(units.BENDING_STIFFNESS)
+    PlateBendingStiffness = _quantity(units.PLATE_BENDING_STIFFNESS)
+    SecondMoment = _quantity(units.SECOND_MOMENT)
+    Frequency = _quantity(units.FREQUENCY)
+    PerLength4 = _quantity(units.PER_LENGTH4)
+    Force = _quantity(units.FORCE)
+    Mass = _quantity(units.MASS)
+    Speed = _quantity(units.SPEED)
+    SectionModulus = _quantity(units.SECTION_MODULUS)
+    Stiffness = _quantity(units.STIFFNESS)
 
 
 class _Strict(BaseModel):
@@ -357,6 +376,7 @@ class FloatingSlabTrack(_Strict):
             if self.support.damping.table is not None:
                 raise ValueError("expected a constant support loss_factor or damping_ratio for the full floating-slab model "
                                  "(a frequency-dependent damping table is supported by the SDOF model only)")
+            assert self.slab.width is not None  # in missing otherwise
             _check_rail_inside(self.rail, self.slab.width, "slab width")
         return self
 
@@ -406,7 +426,7 @@ def _untagged_track(v: Any, handler: Any) -> Any:
     try:
         return handler(v)
     except ValidationError as exc:
-        errors = []
+        errors: list[Any] = []
         for e in exc.errors(include_url=False):
             loc = e["loc"][1:] if e["loc"] and e["loc"][0] in TRACK_SYSTEMS else e["loc"]
             errors.append({"type": e["type"], "loc": loc, "input": e["input"], **({"ctx": e["ctx"]} if "ctx" in e else {})})

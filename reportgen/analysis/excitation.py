@@ -21,8 +21,9 @@ def roughness_table(block: Excitation) -> tuple[np.ndarray, np.ndarray, str]:
     """(wavelength [m], level [dB re 1 um], source text) of the scenario's roughness."""
     r = block.roughness
     if r.spectrum == "table":
-        wl = np.array([row.wavelength.si for row in r.table])
-        lv = np.array([row.level_db for row in r.table])
+        rows = r.table or []
+        wl = np.array([row.wavelength.si for row in rows])
+        lv = np.array([row.level_db for row in rows])
         src = "scenario table"
     else:
         wl, lv = map(np.array, zip(*excitation.ISO3095_2013_RAIL_ROUGHNESS_LIMIT, strict=True))

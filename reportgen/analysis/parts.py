@@ -16,7 +16,7 @@ import numpy as np
 from reportgen.models import sdof
 from reportgen.models.static_track import air_layer_stiffness
 from reportgen.models.track import Fastener, Rail, StripSection, Support, TieSection, TrackAssembly
-from reportgen.scenario import FloatingSlabTrack, FloatingTiesTrack, Scenario
+from reportgen.scenario import FloatingSlabTrack, FloatingTiesTrack, Q, Scenario
 
 
 @dataclass(frozen=True)
@@ -108,14 +108,22 @@ def pad_stiffness_per_area(sc: Scenario) -> float:
     if sup.stiffness_per_area is not None:
         return sup.stiffness_per_area.si
     if sup.stiffness_per_length is not None:
-        return sup.stiffness_per_length.si / tr.width_si
+        width = tr.width_si
+        assert width is not None  # validated: slab.width is required with a stiffness per length
+        return sup.stiffness_per_length.si / width
     if sup.stiffness_per_tie is not None:
         assert isinstance(tr, FloatingTiesTrack)  # validated: only with floating ties
         return sup.stiffness_per_tie.si / (tr.ties.length.si * tr.ties.spacing.si)
     if sup.resonance_frequency is not None:
         return m * (2.0 * np.pi * sup.resonance_frequency.si) ** 2
+    assert sup.static_deflection is not None  # exactly one description (validated)
     f0 = float(sdof.resonance_from_static_deflection(sup.static_deflection.si))
     return m * (2.0 * np.pi * f0) ** 2
+
+
+def _si(q: Q | None) -> float:
+    assert q is not None  # validated
+    return q.si
 
 
 def _strip_section(tr: FloatingSlabTrack) -> StripSection:
@@ -142,7 +150,7 @@ def _track(sc: Scenario, ks: float, damping: SupportDamping) -> TrackAssembly | 
         return None
     ei = r.bending_stiffness_si
     f = r.fastener
-    kr = f.stiffness_per_length.si if f.stiffness_per_length is not None else f.kappa1.si * ei
+    kr = f.stiffness_per_length.si if f.stiffness_per_length is not None else _si(f.kappa1) * ei
     rail = Rail(r.mass_per_length.si, ei, Fastener(kr, f.loss_factor), r.position.si)
     return TrackAssembly(SECTIONS[tr.system](tr), (rail,), Support(ks, damping.loss_factor()))
 

@@ -20,10 +20,10 @@ def compute_passage(train: Train | None, resonance_hz: float, resonance_label: s
     t = train
     if t is None or not t.speeds:
         return None
-    rows = []
+    rows: list[dict[str, Any]] = []
     for v in t.speeds:
         pf = passage.passage_frequencies(v.si, t.axle_spacing.si, t.neighbouring_truck_distance_si, t.car_length.si)
-        entry = {"speed_m_per_s": float(v.si), "speed_given": v.given}
+        entry: dict[str, Any] = {"speed_m_per_s": float(v.si), "speed_given": v.given}
         for key, name in (("car", "car"), ("truck_pair", "near_truck_pair"), ("axle", "wheel")):
             entry[key] = float(pf[name])
             entry[f"{key}_octaves_from_resonance"] = float(passage.octave_distance(entry[key], resonance_hz))

@@ -278,7 +278,7 @@ def _weighted_peak(f: np.ndarray, total: np.ndarray, weighted: dict[str, float])
 
 def _derived(rail: RailParameters, slab: SlabParameters, f: np.ndarray, p, sm: strip_modes.StripModes,
              psi0: np.ndarray, coinc: np.ndarray, coinc_rock: np.ndarray, approx: dict[str, Any]) -> dict[str, Any]:
-    cut_exact = np.sort(np.asarray(sm.cut_on_frequencies(), dtype=float)) / (2 * np.pi)
+    cut_exact = np.sort(np.asarray(sm.cut_on_frequencies(), dtype=np.float64)) / (2 * np.pi)
     cut_1975 = [float(slab_1975.slab_cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi)
                 for n in (1, 2, 3, 4)]
     coinc_1975 = slab_1975.coincidence_frequency(rail, slab, n=1)

@@ -262,6 +262,18 @@ class DispersionResult:
     slab: np.ndarray
 
 
+def _integration_setup(rail: RailParameters, slab: SlabParameters, frequency_hz: ArrayLike, n_elements: int,
+                       modes: Any) -> tuple[FloatArray, FloatArray, Any, float]:
+    """Frequencies [Hz], angular frequencies [rad/s], the cross-mode provider (default the strip
+    table of ``slab``) and the top wavenumber [rad/m] of a k_x integral."""
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    omega = 2 * np.pi * f
+    k_top = _k_top(rail, slab, omega.max())
+    if modes is None:
+        modes = StripModalTable(slab, k_top, n_elements=n_elements)
+    return f, omega, modes, min(k_top, getattr(modes, "k_max", np.inf))
+
+
 def integrated_force_spectrum(
     rail: RailParameters,
     slab: SlabParameters,
@@ -311,12 +323,7 @@ def integrated_force_spectrum(
     >>> print(np.round(r.total, 4), np.round(r.per_mode[:2, 1], 5))
     [3.4965 0.0191] [0.01068 0.00823]
     """
-    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
-    omega = 2 * np.pi * f
-    k_top = _k_top(rail, slab, omega.max())
-    if modes is None:
-        modes = StripModalTable(slab, k_top, n_elements=n_elements)
-    k_top = min(k_top, getattr(modes, "k_max", np.inf))
+    f, omega, modes, k_top = _integration_setup(rail, slab, frequency_hz, n_elements, modes)
     ks2 = slab.support_stiffness**2 * (1 + slab.support_loss_factor**2)
     L = modes.width
 
@@ -363,12 +370,7 @@ def rail_receptance(
     ndarray of complex
         [m/N].
     """
-    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
-    omega = 2 * np.pi * f
-    k_top = _k_top(rail, slab, omega.max())
-    if modes is None:
-        modes = StripModalTable(slab, k_top, n_elements=n_elements)
-    k_top = min(k_top, getattr(modes, "k_max", np.inf))
+    f, omega, modes, k_top = _integration_setup(rail, slab, frequency_hz, n_elements, modes)
 
     def func(k: FloatArray, iw: IntArray) -> ComplexArray:
         xi, _ = _response(rail, slab, modes, k, omega[iw])
