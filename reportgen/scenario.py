@@ -14,7 +14,7 @@ from __future__ import annotations
 import hashlib
 import math
 from pathlib import Path
-from typing import Annotated, Any, Literal, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Literal, Optional
 
 import yaml
 from pydantic import (
@@ -24,6 +24,9 @@ from pydantic import (
     Field,
     ValidationError,
     WithJsonSchema,
+    Discriminator,
+    Tag,
+    WrapValidator,
     model_validator,
 )
 
@@ -99,23 +102,42 @@ Number = Annotated[float, BeforeValidator(_finite)]
 LossFactor = Annotated[float, BeforeValidator(_finite), Field(gt=0, le=2, description="solid-damping loss factor [-], 0 < eta <= 2")]
 DampingRatio = Annotated[float, BeforeValidator(_finite), Field(gt=0, lt=1, description="fraction of critical damping [-], 0 < zeta < 1")]
 
-Length = _quantity(units.LENGTH)
-MassPerLength = _quantity(units.MASS_PER_LENGTH)
-MassPerArea = _quantity(units.MASS_PER_AREA)
-Density = _quantity(units.DENSITY)
-Modulus = _quantity(units.MODULUS)
-StiffnessPerLength = _quantity(units.STIFFNESS_PER_LENGTH)
-StiffnessPerArea = _quantity(units.STIFFNESS_PER_AREA)
-BendingStiffness = _quantity(units.BENDING_STIFFNESS)
-PlateBendingStiffness = _quantity(units.PLATE_BENDING_STIFFNESS)
-SecondMoment = _quantity(units.SECOND_MOMENT)
-Frequency = _quantity(units.FREQUENCY)
-PerLength4 = _quantity(units.PER_LENGTH4)
-Force = _quantity(units.FORCE)
-Mass = _quantity(units.MASS)
-Speed = _quantity(units.SPEED)
-SectionModulus = _quantity(units.SECTION_MODULUS)
-Stiffness = _quantity(units.STIFFNESS)
+if TYPE_CHECKING:  # to a type checker each quantity field is a Q (its BeforeValidator parses the text)
+    Length = Q
+    MassPerLength = Q
+    MassPerArea = Q
+    Density = Q
+    Modulus = Q
+    StiffnessPerLength = Q
+    StiffnessPerArea = Q
+    BendingStiffness = Q
+    PlateBendingStiffness = Q
+    SecondMoment = Q
+    Frequency = Q
+    PerLength4 = Q
+    Force = Q
+    Mass = Q
+    Speed = Q
+    SectionModulus = Q
+    Stiffness = Q
+else:
+    Length = _quantity(units.LENGTH)
+    MassPerLength = _quantity(units.MASS_PER_LENGTH)
+    MassPerArea = _quantity(units.MASS_PER_AREA)
+    Density = _quantity(units.DENSITY)
+    Modulus = _quantity(units.MODULUS)
+    StiffnessPerLength = _quantity(units.STIFFNESS_PER_LENGTH)
+    StiffnessPerArea = _quantity(units.STIFFNESS_PER_AREA)
+    BendingStiffness = _quantity(units.BENDING_STIFFNESS)
+    PlateBendingStiffness = _quantity(units.PLATE_BENDING_STIFFNESS)
+    SecondMoment = _quantity(units.SECOND_MOMENT)
+    Frequency = _quantity(units.FREQUENCY)
+    PerLength4 = _quantity(units.PER_LENGTH4)
+    Force = _quantity(units.FORCE)
+    Mass = _quantity(units.MASS)
+    Speed = _quantity(units.SPEED)
+    SectionModulus = _quantity(units.SECTION_MODULUS)
+    Stiffness = _quantity(units.STIFFNESS)
 
 
 class StrictModel(BaseModel):
@@ -124,7 +146,6 @@ class StrictModel(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
-_Strict = StrictModel  # the track classes below still use the old private name
 
 
 def _exactly_one(obj: BaseModel, names: tuple[str, ...], what: str) -> None:
@@ -135,7 +156,7 @@ def _exactly_one(obj: BaseModel, names: tuple[str, ...], what: str) -> None:
         raise ValueError(f"expected exactly one of {opts} ({what}), got {got}")
 
 
-class DampingPoint(_Strict):
+class DampingPoint(StrictModel):
     """One row of a frequency-dependent damping table (§4, eq. 4.2)."""
 
     frequency: Frequency
@@ -148,7 +169,7 @@ class DampingPoint(_Strict):
         return self
 
 
-class Damping(_Strict):
+class Damping(StrictModel):
     """Support damping: solid (eq. 2.47), viscous (eq. 2.49) or a table (§4).
 
     A table is interpolated linearly in log-frequency and held constant
@@ -180,16 +201,16 @@ class Damping(_Strict):
         return "table"
 
 
-class Slab(_Strict):
+class Slab(StrictModel):
     """The floating slab (Fig. 2.1). Mass per area or per length (then width is needed)."""
 
-    mass_per_area: Optional[MassPerArea] = None
-    mass_per_length: Optional[MassPerLength] = None
-    width: Optional[Length] = None
-    thickness: Optional[Length] = None
-    youngs_modulus: Optional[Modulus] = None
-    bending_stiffness: Optional[PlateBendingStiffness] = None
-    poisson_ratio: Optional[Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)]] = None
+    mass_per_area: MassPerArea | None = None
+    mass_per_length: MassPerLength | None = None
+    width: Length | None = None
+    thickness: Length | None = None
+    youngs_modulus: Modulus | None = None
+    bending_stiffness: PlateBendingStiffness | None = None
+    poisson_ratio: Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)] | None = None
 
     @model_validator(mode="after")
     def _mass(self):
@@ -209,7 +230,7 @@ class Slab(_Strict):
         return self.mass_per_length.si / self.width.si
 
     @property
-    def bending_stiffness_si(self) -> Optional[float]:
+    def bending_stiffness_si(self) -> float | None:
         """D = E h^3 / 12 [N m] (Poisson factor neglected, as in the 1975 report)."""
         if self.bending_stiffness is not None:
             return self.bending_stiffness.si
@@ -218,15 +239,15 @@ class Slab(_Strict):
         return None
 
 
-class Support(_Strict):
+class Support(StrictModel):
     """Slab supports: stiffness per area or per length, or the rigid-slab resonance."""
 
-    stiffness_per_area: Optional[StiffnessPerArea] = None
-    stiffness_per_length: Optional[StiffnessPerLength] = None
-    stiffness_per_tie: Optional[Stiffness] = Field(default=None, description="pad stiffness under one tie (floating ties)")
-    resonance_frequency: Optional[Frequency] = None
-    static_deflection: Optional[Length] = None
-    air_gap: Optional[Length] = Field(default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)")
+    stiffness_per_area: StiffnessPerArea | None = None
+    stiffness_per_length: StiffnessPerLength | None = None
+    stiffness_per_tie: Stiffness | None = Field(default=None, description="pad stiffness under one tie (floating ties)")
+    resonance_frequency: Frequency | None = None
+    static_deflection: Length | None = None
+    air_gap: Length | None = Field(default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)")
     damping: Damping
 
     @model_validator(mode="after")
@@ -239,11 +260,11 @@ class Support(_Strict):
         return self
 
 
-class Fastener(_Strict):
+class Fastener(StrictModel):
     """Resilient rail fasteners, smeared per unit length of rail (Fig. 2.1)."""
 
-    stiffness_per_length: Optional[StiffnessPerLength] = None
-    kappa1: Optional[PerLength4] = None
+    stiffness_per_length: StiffnessPerLength | None = None
+    kappa1: PerLength4 | None = None
     loss_factor: LossFactor
 
     @model_validator(mode="after")
@@ -252,15 +273,15 @@ class Fastener(_Strict):
         return self
 
 
-class Rail(_Strict):
+class Rail(StrictModel):
     """One rail (Fig. 2.1). Needed by the full floating-slab and floating-tie models."""
 
     mass_per_length: MassPerLength
-    bending_stiffness: Optional[BendingStiffness] = None
-    youngs_modulus: Optional[Modulus] = None
-    second_moment_of_area: Optional[SecondMoment] = None
+    bending_stiffness: BendingStiffness | None = None
+    youngs_modulus: Modulus | None = None
+    second_moment_of_area: SecondMoment | None = None
     position: Length = Field(description="y0, distance of the rail from the slab edge")
-    section_modulus: Optional[SectionModulus] = Field(default=None, description="rail section modulus for the bending stress check")
+    section_modulus: SectionModulus | None = Field(default=None, description="rail section modulus for the bending stress check")
     fastener: Fastener
 
     @model_validator(mode="after")
@@ -278,18 +299,18 @@ class Rail(_Strict):
         return self.youngs_modulus.si * self.second_moment_of_area.si
 
 
-class Ties(_Strict):
+class Ties(StrictModel):
     """Floating ties (§2.10): concrete ties on resilient pads, smeared into an orthotropic
     plate with no along-track bending or twisting stiffness."""
 
     length: Length = Field(description="tie length across the track")
     width: Length = Field(description="tie width along the track")
     spacing: Length = Field(description="tie spacing along the track, centre to centre")
-    mass: Optional[Mass] = Field(default=None, description="mass of one tie")
-    density: Optional[Density] = None
-    depth: Optional[Length] = None
-    bending_stiffness: Optional[BendingStiffness] = Field(default=None, description="cross-track bending stiffness EI of one tie")
-    youngs_modulus: Optional[Modulus] = Field(default=None, description="with depth: EI = E width depth^3 / 12")
+    mass: Mass | None = Field(default=None, description="mass of one tie")
+    density: Density | None = None
+    depth: Length | None = None
+    bending_stiffness: BendingStiffness | None = Field(default=None, description="cross-track bending stiffness EI of one tie")
+    youngs_modulus: Modulus | None = Field(default=None, description="with depth: EI = E width depth^3 / 12")
     poisson_ratio: Annotated[float, BeforeValidator(_finite), Field(ge=0, lt=0.5)] = 0.15
 
     @model_validator(mode="after")
@@ -329,42 +350,32 @@ class Ties(_Strict):
         return self.bending_stiffness_si / self.spacing.si
 
 
-class Track(_Strict):
-    """The track system. ``slab`` + ``support`` for the SDOF model; add ``rail``
-    (and slab stiffness, width, Poisson ratio) for the full floating-slab model."""
+def _check_rail_inside(rail: Rail, length: Q, what: str) -> None:
+    if not rail.position.si < length.si:
+        raise ValueError(f"expected rail.position inside the {what} ({length.given}), got {rail.position.given!r}")
 
-    system: Literal["floating_slab", "floating_ties"] = "floating_slab"
-    slab: Optional[Slab] = None
-    ties: Optional[Ties] = None
+
+class FloatingSlabTrack(StrictModel):
+    """A floating slab (``system: floating_slab``, the default). ``slab`` + ``support`` for the
+    SDOF model; add ``rail`` (and slab stiffness, width, Poisson ratio) for the full floating-slab model."""
+
+    system: Literal["floating_slab"] = "floating_slab"
+    slab: Slab
     support: Support
-    rail: Optional[Rail] = None
+    rail: Rail | None = None
 
     @property
     def mass_per_area_si(self) -> float:
-        """Mass per unit area of the floating element [kg/m^2] (slab, or ties smeared)."""
-        return self.slab.mass_per_area_si if self.system == "floating_slab" else self.ties.mass_per_area_si
+        """Mass per unit area of the slab [kg/m^2]."""
+        return self.slab.mass_per_area_si
 
     @property
-    def width_si(self) -> Optional[float]:
-        """Width L of the floating element across the track [m] (slab width or tie length)."""
-        if self.system == "floating_ties":
-            return self.ties.length.si
+    def width_si(self) -> float | None:
+        """Slab width L [m] (None if not given)."""
         return self.slab.width.si if self.slab.width is not None else None
 
     @model_validator(mode="after")
     def _full(self):
-        if self.system == "floating_ties":
-            if self.ties is None or self.slab is not None:
-                raise ValueError("expected a ties block and no slab block for system floating_ties")
-            if self.rail is None:
-                raise ValueError("expected a rail block for system floating_ties")
-            if self.support.damping.table is not None:
-                raise ValueError("expected a constant support loss_factor or damping_ratio for floating ties")
-            if not self.rail.position.si < self.ties.length.si:
-                raise ValueError(f"expected rail.position inside the tie length ({self.ties.length.given}), got {self.rail.position.given!r}")
-            return self
-        if self.slab is None or self.ties is not None:
-            raise ValueError("expected a slab block (and no ties block) for system floating_slab")
         if self.support.stiffness_per_tie is not None:
             raise ValueError("expected support.stiffness_per_tie only with system floating_ties")
         if self.support.stiffness_per_length is not None and self.slab.width is None:
@@ -378,12 +389,76 @@ class Track(_Strict):
             if self.support.damping.table is not None:
                 raise ValueError("expected a constant support loss_factor or damping_ratio for the full floating-slab model "
                                  "(a frequency-dependent damping table is supported by the SDOF model only)")
-            if not self.rail.position.si < self.slab.width.si:
-                raise ValueError(f"expected rail.position inside the slab width ({self.slab.width.given}), got {self.rail.position.given!r}")
+            assert self.slab.width is not None  # in missing otherwise
+            _check_rail_inside(self.rail, self.slab.width, "slab width")
         return self
 
 
-class Train(_Strict):
+class FloatingTiesTrack(StrictModel):
+    """Floating ties (``system: floating_ties``, §2.10): ties on pads, a rail on fasteners on the ties."""
+
+    system: Literal["floating_ties"]
+    ties: Ties
+    support: Support
+    rail: Rail
+
+    @property
+    def mass_per_area_si(self) -> float:
+        """Mass per unit area of the ties smeared along the track [kg/m^2]."""
+        return self.ties.mass_per_area_si
+
+    @property
+    def width_si(self) -> float:
+        """Tie length L across the track [m]."""
+        return self.ties.length.si
+
+    @model_validator(mode="after")
+    def _full(self):
+        if self.support.damping.table is not None:
+            raise ValueError("expected a constant support loss_factor or damping_ratio for floating ties")
+        _check_rail_inside(self.rail, self.ties.length, "tie length")
+        return self
+
+
+#: ``track.system`` -> its model (the tags of the :data:`Track` union).
+TRACK_SYSTEMS: dict[str, type[BaseModel]] = {"floating_slab": FloatingSlabTrack, "floating_ties": FloatingTiesTrack}
+
+
+def _track_system(v: Any) -> str:
+    if isinstance(v, dict):
+        return str(v.get("system", "floating_slab"))
+    return getattr(v, "system", "floating_slab")
+
+
+def _untagged_track(v: Any, handler: Any) -> Any:
+    """Validate one member of the track union; locations stay ``track.<field>`` (no union tag)."""
+    if isinstance(v, dict) and _track_system(v) not in TRACK_SYSTEMS:
+        expected = " or ".join(repr(k) for k in TRACK_SYSTEMS)
+        raise ValidationError.from_exception_data("Track", [{"type": "literal_error", "loc": ("system",),
+                                                             "input": v["system"], "ctx": {"expected": expected}}])
+    try:
+        return handler(v)
+    except ValidationError as exc:
+        errors: list[Any] = []
+        for e in exc.errors(include_url=False):
+            loc = e["loc"][1:] if e["loc"] and e["loc"][0] in TRACK_SYSTEMS else e["loc"]
+            errors.append({"type": e["type"], "loc": loc, "input": e["input"], **({"ctx": e["ctx"]} if "ctx" in e else {})})
+        try:
+            untagged = ValidationError.from_exception_data(exc.title, errors)
+        except Exception:  # pragma: no cover - an error type that cannot be rebuilt: keep the original
+            raise exc from None
+        raise untagged from None
+
+
+#: The track: a pydantic union discriminated by ``system`` (default ``floating_slab``).
+Track = Annotated[
+    Annotated[FloatingSlabTrack, Tag("floating_slab")] | Annotated[FloatingTiesTrack, Tag("floating_ties")],
+    Discriminator(_track_system),
+    WrapValidator(_untagged_track),
+]
+
+
+class Train(StrictModel):
     """The train, for static deflection/stress checks and passage frequencies (§3.7, §4).
 
     Cars of two trucks of two axles (Fig. 3.14). Give ``truck_centres`` or
@@ -418,7 +493,7 @@ class Train(_Strict):
         return self.car_length.si - self.truck_centres_si
 
 
-class Limits(_Strict):
+class Limits(StrictModel):
     """Design limits for the static checks (§4: 'within limits set by safety and ride comfort')."""
 
     rail_deflection: Optional[Length] = None
@@ -426,12 +501,12 @@ class Limits(_Strict):
     target_resonance: Optional[Frequency] = Field(default=None, description="report the mass per length that tunes the supports to it (§4)")
 
 
-class FieldPassby(_Strict):
+class FieldPassby(StrictModel):
     label: str = ""
     speed: Speed
 
 
-class FieldData(_Strict):
+class FieldData(StrictModel):
     """Values a field study reports (quoted, never invented); used by field-case reports."""
 
     source: str = Field(description="where the values are quoted from")
@@ -447,12 +522,12 @@ class FieldData(_Strict):
     train_length: Optional[Length] = None
 
 
-class RoughnessRow(_Strict):
+class RoughnessRow(StrictModel):
     wavelength: Length = Field(description="one-third-octave band centre wavelength")
     level_db: Number = Field(description="combined wheel/rail roughness level, dB re 1 um (band rms)")
 
 
-class Roughness(_Strict):
+class Roughness(StrictModel):
     """Combined wheel/rail roughness in one-third-octave wavelength bands (dB re 1 um)."""
 
     spectrum: Literal["iso3095_limit", "table"] = "iso3095_limit"
@@ -466,7 +541,7 @@ class Roughness(_Strict):
         return self
 
 
-class Excitation(_Strict):
+class Excitation(StrictModel):
     """Wheel/rail excitation (§2.7): micro-roughness traversed at a speed (eq. 2.40-2.42)."""
 
     speed: Speed
@@ -474,7 +549,7 @@ class Excitation(_Strict):
     unsprung_mass_per_wheel: Optional[Mass] = Field(default=None, description="eq. 2.41; omitted: velocity source, eq. 2.42")
 
 
-class FrequencyGrid(_Strict):
+class FrequencyGrid(StrictModel):
     """Frequencies at which spectra are computed."""
 
     min: Frequency = Field(default_factory=lambda: _quantity_default("1 Hz"))
@@ -493,7 +568,7 @@ def _quantity_default(text: str) -> Q:
     return Q(given=text, si=units.parse(text, units.FREQUENCY), si_unit="Hz")
 
 
-class ReportOptions(_Strict):
+class ReportOptions(StrictModel):
     """Presentation options; none of them changes a computed number."""
 
     paper: Literal["A4", "Letter"] = "A4"
@@ -507,7 +582,7 @@ class ReportOptions(_Strict):
     )
 
 
-class Scenario(_Strict):
+class Scenario(StrictModel):
     """A design scenario (``kind: design``)."""
 
     schema_version: Literal[1] = Field(description="scenario schema version; this program reads 1")
