@@ -208,12 +208,24 @@ def test_interrupt_leaves_no_output(tmp_path, sig):
     f.write_text(HEAD + SLOW, encoding="utf-8")
     out = tmp_path / "out"
     env = dict(os.environ, REPORTGEN_WORKERS="2")
+    # SIGINT back to its default in the child: a shell that runs the suite in the background
+    # starts it with SIGINT ignored, and Python then keeps it ignored.
     p = subprocess.Popen([sys.executable, "-m", "reportgen", "report", str(f), "-o", str(out)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=tmp_path)
-    time.sleep(4.0)
-    assert p.poll() is None, p.communicate()
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=tmp_path,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    # Signal only once the sweep runs (its progress line is on stderr), not while the
+    # interpreter is still importing on a loaded machine.
+    seen = b""
+    deadline = time.monotonic() + 120.0
+    while b"reportgen sweep" not in seen and time.monotonic() < deadline and p.poll() is None:
+        chunk = os.read(p.stderr.fileno(), 4096)
+        if not chunk:
+            break
+        seen += chunk
+    assert p.poll() is None and b"reportgen sweep" in seen, seen
     p.send_signal(sig)
     _, err = p.communicate(timeout=30)
+    err = seen + err
     assert p.returncode == 130, err
     assert not out.exists()
     assert sorted(x.name for x in tmp_path.iterdir()) == ["slow.yaml"]  # no temporary directory left
