@@ -6,7 +6,8 @@ parsed by :mod:`reportgen.units`; the validated model keeps both the text as
 given and the SI value (:class:`Q`).
 
 Any problem with a scenario raises :class:`ScenarioError`, whose ``str`` is the
-one line ``FILE:LINE:COL: field.path: what was expected (unit), got X``.
+one line ``FILE:LINE:COL: field.path: what was expected (unit), got X``; the YAML
+reading with positions and limits is :mod:`reportgen.located_yaml`.
 """
 
 from __future__ import annotations
@@ -16,7 +17,6 @@ import math
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, Literal, Optional
 
-import yaml
 from pydantic import (
     BaseModel,
     BeforeValidator,
@@ -31,30 +31,13 @@ from pydantic import (
 )
 
 from reportgen import units
+from reportgen.located_yaml import MAX_DEPTH, MAX_FILE_BYTES, MAX_NODES, ScenarioError, parse_yaml, validate
 from reportgen.units import Kind
 
 SCHEMA_VERSION = 1
 
 __all__ = ["ScenarioError", "Scenario", "StrictModel", "load", "load_text", "json_schema", "Q", "SCHEMA_VERSION",
-           "MAX_FILE_BYTES", "MAX_NODES"]
-
-#: Largest scenario file read [bytes]; shipped scenarios are a few kB.
-MAX_FILE_BYTES = 1_000_000
-#: Most YAML values (mappings, lists, scalars) a document may hold once its aliases are
-#: expanded; bounds the work of nested aliases ("billion laughs"). Shipped scenarios hold < 500.
-MAX_NODES = 20_000
-#: Deepest nesting of mappings and lists.
-MAX_DEPTH = 50
-
-
-class ScenarioError(Exception):
-    """A scenario that cannot be used; ``str(err)`` is the one-line diagnostic."""
-
-    def __init__(self, file: str, line: int, col: int, path: str, message: str):
-        self.file, self.line, self.col, self.path, self.message = file, line, col, path, message
-        where = f"{path}: " if path else ""
-        super().__init__(f"{file}:{line}:{col}: {where}{message}")
-
+           "MAX_FILE_BYTES", "MAX_NODES", "MAX_DEPTH", "parse_yaml", "validate"]
 
 class Q(BaseModel):
     """A physical quantity as given in the scenario and in SI."""
@@ -227,6 +210,7 @@ class Slab(StrictModel):
     def mass_per_area_si(self) -> float:
         if self.mass_per_area is not None:
             return self.mass_per_area.si
+        assert self.mass_per_length is not None and self.width is not None  # one of the two forms is validated
         return self.mass_per_length.si / self.width.si
 
     @property
@@ -235,6 +219,7 @@ class Slab(StrictModel):
         if self.bending_stiffness is not None:
             return self.bending_stiffness.si
         if self.youngs_modulus is not None:
+            assert self.thickness is not None  # validated together with youngs_modulus
             return self.youngs_modulus.si * self.thickness.si**3 / 12.0
         return None
 
@@ -296,6 +281,7 @@ class Rail(StrictModel):
     def bending_stiffness_si(self) -> float:
         if self.bending_stiffness is not None:
             return self.bending_stiffness.si
+        assert self.youngs_modulus is not None and self.second_moment_of_area is not None  # validated
         return self.youngs_modulus.si * self.second_moment_of_area.si
 
 
@@ -331,12 +317,14 @@ class Ties(StrictModel):
     def mass_si(self) -> float:
         if self.mass is not None:
             return self.mass.si
+        assert self.density is not None and self.depth is not None  # validated: mass or density x depth
         return self.density.si * self.depth.si * self.length.si * self.width.si
 
     @property
     def bending_stiffness_si(self) -> float:
         if self.bending_stiffness is not None:
             return self.bending_stiffness.si
+        assert self.youngs_modulus is not None and self.depth is not None  # validated
         return self.youngs_modulus.si * self.width.si * self.depth.si**3 / 12.0
 
     @property
@@ -486,6 +474,7 @@ class Train(StrictModel):
     def truck_centres_si(self) -> float:
         if self.truck_centres is not None:
             return self.truck_centres.si
+        assert self.neighbouring_truck_distance is not None  # validated: one of the two is given
         return self.car_length.si - self.neighbouring_truck_distance.si
 
     @property
@@ -616,165 +605,6 @@ def json_schema() -> dict[str, Any]:
 
 
 # --------------------------------------------------------------------------- loading
-
-
-class _Located:
-    """Positions (1-based line, column) of every value and key in a YAML document."""
-
-    def __init__(self) -> None:
-        self.value: dict[tuple[Any, ...], tuple[int, int]] = {}
-        self.key: dict[tuple[Any, ...], tuple[int, int]] = {}
-
-    def lookup(self, loc: tuple[Any, ...], prefer_key: bool = False) -> tuple[int, int]:
-        loc = tuple(loc)
-        while True:
-            if prefer_key and loc in self.key:
-                return self.key[loc]
-            if loc in self.value:
-                return self.value[loc]
-            if not loc:
-                return (1, 1)
-            loc = loc[:-1]
-
-
-def _mark(node: yaml.Node) -> tuple[int, int]:
-    return (node.start_mark.line + 1, node.start_mark.column + 1)
-
-
-class _Budget:
-    """Counts the YAML values built, aliases expanded, against :data:`MAX_NODES`."""
-
-    def __init__(self, file: str):
-        self.file, self.nodes = file, 0
-        self.constructor = yaml.SafeLoader("")
-
-    def spend(self, node: yaml.Node, depth: int) -> None:
-        self.nodes += 1
-        if self.nodes > MAX_NODES:
-            line, col = _mark(node)
-            raise ScenarioError(self.file, line, col, "",
-                                f"YAML document too large: more than {MAX_NODES} values once aliases are expanded "
-                                "(nested aliases?); a scenario holds a few hundred")
-        if depth > MAX_DEPTH:
-            line, col = _mark(node)
-            raise ScenarioError(self.file, line, col, "", f"YAML nested too deeply: more than {MAX_DEPTH} levels")
-
-
-def _walk(node: yaml.Node, path: tuple[Any, ...], located: _Located, file: str, budget: _Budget | None = None) -> Any:
-    """Build plain Python data from a composed YAML node, recording positions."""
-    if budget is None:
-        budget = _Budget(file)
-    budget.spend(node, len(path))
-    located.value[path] = _mark(node)
-    if isinstance(node, yaml.MappingNode):
-        out: dict[str, Any] = {}
-        for key_node, value_node in node.value:
-            if not isinstance(key_node, yaml.ScalarNode) or key_node.tag != "tag:yaml.org,2002:str":
-                line, col = _mark(key_node)
-                raise ScenarioError(file, line, col, ".".join(map(str, path)), f"expected a text key, got {key_node.value!r}")
-            key = key_node.value
-            if key in out:
-                line, col = _mark(key_node)
-                raise ScenarioError(file, line, col, ".".join(map(str, path + (key,))), "duplicate key")
-            located.key[path + (key,)] = _mark(key_node)
-            out[key] = _walk(value_node, path + (key,), located, file, budget)
-        return out
-    if isinstance(node, yaml.SequenceNode):
-        return [_walk(v, path + (i,), located, file, budget) for i, v in enumerate(node.value)]
-    return budget.constructor.construct_object(node, deep=True)
-
-
-_RANGE_HINTS = {
-    "loss_factor": "a loss factor (dimensionless, 0 < eta <= 2)",
-    "damping_ratio": "a fraction of critical damping (dimensionless, 0 < zeta < 1)",
-    "poisson_ratio": "a Poisson ratio (dimensionless, 0 <= mu < 0.5)",
-    "points": "a number of frequencies (integer, 10 to 20000)",
-    "damping_family": "a list of 1 to 12 fractions of critical damping",
-    "table": "a list of at least 2 rows",
-    "title": "a title of 1 to 200 characters",
-}
-
-
-def _friendly(err: Any) -> str:
-    typ = err["type"]
-    msg = err["msg"]
-    inp = err.get("input")
-    field = next((p for p in reversed(err["loc"]) if isinstance(p, str)), "")
-    if typ in ("greater_than", "greater_than_equal", "less_than", "less_than_equal",
-               "too_short", "too_long", "int_parsing", "float_parsing", "int_type",
-               "float_type", "int_from_float", "string_too_short", "string_too_long") and field in _RANGE_HINTS:
-        return f"expected {_RANGE_HINTS[field]}, got {inp!r}"
-    if typ == "extra_forbidden":
-        return "unknown field (check the spelling; see `reportgen schema`)"
-    if typ == "missing":
-        return "required field missing"
-    if typ in ("value_error", "assertion_error"):
-        return str(msg.split(", ", 1)[1] if msg.startswith("Value error, ") else msg)
-    if typ == "model_type" or typ == "dict_type":
-        return f"expected a mapping of fields, got {inp!r}"
-    if typ == "list_type":
-        return f"expected a list, got {inp!r}"
-    if typ == "string_pattern_mismatch":
-        return f"expected letters, digits, '_', '.' or '-' (at most 80, starting with a letter or digit), got {inp!r}"
-    if typ.startswith("literal_error"):
-        return f"expected {msg.removeprefix('Input should be ')}, got {inp!r}"
-    m = msg[0].lower() + msg[1:] if msg else typ
-    m = m.replace("input should be", "expected")
-    return f"{m}, got {inp!r}"
-
-
-def parse_yaml(text: str, file: str = "<string>") -> tuple[dict[str, Any], _Located]:
-    """YAML text -> plain data and the position of every key and value."""
-    if not text.strip():
-        raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping (see `reportgen schema`)")
-    if len(text) > MAX_FILE_BYTES:
-        raise ScenarioError(file, 1, 1, "", f"file too large: {len(text)} characters, a scenario file may hold at most "
-                                            f"{MAX_FILE_BYTES}")
-    try:
-        node = yaml.compose(text, Loader=yaml.SafeLoader)
-    except RecursionError:
-        raise ScenarioError(file, 1, 1, "", "YAML nested too deeply") from None
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        problem = exc.problem or "invalid YAML"
-        raise ScenarioError(file, line, col, "", f"YAML syntax error: {problem}") from None
-    except yaml.YAMLError as exc:
-        raise ScenarioError(file, 1, 1, "", f"YAML error: {str(exc).splitlines()[0]}") from None
-    if node is None:
-        raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping")
-    if not isinstance(node, yaml.MappingNode):
-        line, col = _mark(node)
-        raise ScenarioError(file, line, col, "", "expected a YAML mapping of fields at the top level")
-    located = _Located()
-    try:
-        data = _walk(node, (), located, file)
-    except ScenarioError:
-        raise
-    except yaml.YAMLError as exc:
-        raise ScenarioError(file, 1, 1, "", f"YAML error: {str(exc).splitlines()[0]}") from None
-    return data, located
-
-
-def validate(model_cls: Any, data: dict[str, Any], located: _Located, file: str, prefix: tuple[Any, ...] = ()) -> Any:
-    """Validate plain data with a pydantic model; errors become one located ScenarioError.
-
-    ``prefix`` is the path of ``data`` inside the document (for embedded blocks)."""
-    try:
-        return model_cls.model_validate(data)
-    except ValidationError as exc:
-        errors = exc.errors(include_url=False)
-        placed = []
-        for e in errors:
-            loc = tuple(prefix) + tuple(e["loc"])
-            prefer_key = e["type"] == "extra_forbidden"
-            line, col = located.lookup(loc, prefer_key=prefer_key)
-            placed.append((e["type"] == "missing", line, col, loc, e))
-        # concrete value errors first (in document order), then missing fields
-        placed.sort(key=lambda t: (t[0], t[1], t[2]))
-        _, line, col, loc, e = placed[0]
-        path = ".".join(str(p) for p in loc)
-        raise ScenarioError(file, line, col, path, _friendly(e)) from None
 
 
 def load_text(text: str, file: str = "<string>", base_dir: Path | None = None) -> Any:

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import math
 import sys
+from typing import Any
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -147,7 +148,7 @@ def parse(text, kind: Kind) -> float:
         raise UnitError(f"expected {kind.expected}, got the bare number {text!r} (write the unit)")
     ureg = registry()
     try:
-        q = ureg.Quantity(text.strip())
+        q: Any = ureg.Quantity(text.strip())
     except Exception as exc:  # pint raises many types (UndefinedUnitError, tokenizer errors, ...)
         detail = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise UnitError(f"expected {kind.expected}, got {text!r} (cannot read it: {detail})") from None

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 from reportgen.analysis import checks
 from reportgen.models import passage
@@ -27,7 +27,8 @@ def compute_passage(train: Train | None, resonance_hz: float, resonance_label: s
         for key, name in (("car", "car"), ("truck_pair", "near_truck_pair"), ("axle", "wheel")):
             entry[key] = float(pf[name])
             entry[f"{key}_octaves_from_resonance"] = float(passage.octave_distance(entry[key], resonance_hz))
-        flags = passage.flag_near_resonance({k: entry[k] for k in ("car", "truck_pair", "axle")}, resonance_hz, NEAR_OCTAVES)
+        flags = cast(dict[str, bool], passage.flag_near_resonance(
+            {k: entry[k] for k in ("car", "truck_pair", "axle")}, resonance_hz, NEAR_OCTAVES))
         near = [k for k, flagged in flags.items() if flagged]
         entry["near_resonance"] = near
         rows.append(entry)

@@ -58,7 +58,7 @@ References
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import cast
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -337,7 +337,8 @@ def train_moment(x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrAr
                                  foundation_modulus), axis=-1))
 
 
-def train_extremes(x, deflection, moment, positions, wheel_load, n_grid=4001):
+def train_extremes(x: ArrayLike, deflection: ArrayLike, moment: ArrayLike, positions: ArrayLike, wheel_load: float,
+                   n_grid: int = 4001) -> dict[str, Any]:
     r"""Extreme rail deflection and moment under a train by superposing one wheel's influence lines.
 
     Linear superposition of the single-wheel influence lines :math:`w_1(|x - x_i|)`,
@@ -380,12 +381,13 @@ def train_extremes(x, deflection, moment, positions, wheel_load, n_grid=4001):
     (1.0, 0.5)
     """
     x = np.asarray(x, dtype=float)
+    w1, m1 = np.asarray(deflection, dtype=float), np.asarray(moment, dtype=float)
     pos = np.atleast_1d(np.asarray(positions, dtype=float))
     grid = np.union1d(np.linspace(pos[0] - x[-1], pos[-1] + x[-1], n_grid), pos)
     d = np.abs(grid[:, None] - pos[None, :])
     inside = d <= x[-1]
-    w = wheel_load * np.where(inside, np.interp(d, x, deflection), 0.0).sum(axis=1)
-    m = wheel_load * np.where(inside, np.interp(d, x, moment), 0.0).sum(axis=1)
+    w = wheel_load * np.where(inside, np.interp(d, x, w1), 0.0).sum(axis=1)
+    m = wheel_load * np.where(inside, np.interp(d, x, m1), 0.0).sum(axis=1)
     i = int(np.argmax(w))
     return {"grid": grid, "deflection": w, "moment": m, "max_deflection": w[i], "x_max_deflection": grid[i],
             "max_moment": m.max(), "min_moment": m.min()}

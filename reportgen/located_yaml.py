@@ -1,0 +1,190 @@
+"""YAML with positions: scenario text -> plain data, the line and column of every key and
+value, and pydantic validation errors turned into one located :class:`ScenarioError`.
+
+Limits (file size, values after alias expansion, nesting) stop hostile or runaway YAML
+(e.g. nested aliases, "billion laughs") in milliseconds with the same one-line error.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+__all__ = ["ScenarioError", "Located", "parse_yaml", "validate", "MAX_FILE_BYTES", "MAX_NODES", "MAX_DEPTH"]
+
+#: Largest scenario file read [bytes]; shipped scenarios are a few kB.
+MAX_FILE_BYTES = 1_000_000
+#: Most YAML values (mappings, lists, scalars) a document may hold once its aliases are
+#: expanded; bounds the work of nested aliases ("billion laughs"). Shipped scenarios hold < 500.
+MAX_NODES = 20_000
+#: Deepest nesting of mappings and lists.
+MAX_DEPTH = 50
+
+
+class ScenarioError(Exception):
+    """A scenario that cannot be used; ``str(err)`` is the one-line diagnostic."""
+
+    def __init__(self, file: str, line: int, col: int, path: str, message: str):
+        self.file, self.line, self.col, self.path, self.message = file, line, col, path, message
+        where = f"{path}: " if path else ""
+        super().__init__(f"{file}:{line}:{col}: {where}{message}")
+
+class Located:
+    """Positions (1-based line, column) of every value and key in a YAML document."""
+
+    def __init__(self) -> None:
+        self.value: dict[tuple[Any, ...], tuple[int, int]] = {}
+        self.key: dict[tuple[Any, ...], tuple[int, int]] = {}
+
+    def lookup(self, loc: tuple[Any, ...], prefer_key: bool = False) -> tuple[int, int]:
+        loc = tuple(loc)
+        while True:
+            if prefer_key and loc in self.key:
+                return self.key[loc]
+            if loc in self.value:
+                return self.value[loc]
+            if not loc:
+                return (1, 1)
+            loc = loc[:-1]
+
+
+def _mark(node: yaml.Node) -> tuple[int, int]:
+    return (node.start_mark.line + 1, node.start_mark.column + 1)
+
+
+class _Budget:
+    """Counts the YAML values built, aliases expanded, against :data:`MAX_NODES`."""
+
+    def __init__(self, file: str):
+        self.file, self.nodes = file, 0
+        self.constructor = yaml.SafeLoader("")
+
+    def spend(self, node: yaml.Node, depth: int) -> None:
+        self.nodes += 1
+        if self.nodes > MAX_NODES:
+            line, col = _mark(node)
+            raise ScenarioError(self.file, line, col, "",
+                                f"YAML document too large: more than {MAX_NODES} values once aliases are expanded "
+                                "(nested aliases?); a scenario holds a few hundred")
+        if depth > MAX_DEPTH:
+            line, col = _mark(node)
+            raise ScenarioError(self.file, line, col, "", f"YAML nested too deeply: more than {MAX_DEPTH} levels")
+
+
+def _walk(node: yaml.Node, path: tuple[Any, ...], located: Located, file: str, budget: _Budget | None = None) -> Any:
+    """Build plain Python data from a composed YAML node, recording positions."""
+    if budget is None:
+        budget = _Budget(file)
+    budget.spend(node, len(path))
+    located.value[path] = _mark(node)
+    if isinstance(node, yaml.MappingNode):
+        out: dict[str, Any] = {}
+        for key_node, value_node in node.value:
+            if not isinstance(key_node, yaml.ScalarNode) or key_node.tag != "tag:yaml.org,2002:str":
+                line, col = _mark(key_node)
+                raise ScenarioError(file, line, col, ".".join(map(str, path)), f"expected a text key, got {key_node.value!r}")
+            key = key_node.value
+            if key in out:
+                line, col = _mark(key_node)
+                raise ScenarioError(file, line, col, ".".join(map(str, path + (key,))), "duplicate key")
+            located.key[path + (key,)] = _mark(key_node)
+            out[key] = _walk(value_node, path + (key,), located, file, budget)
+        return out
+    if isinstance(node, yaml.SequenceNode):
+        return [_walk(v, path + (i,), located, file, budget) for i, v in enumerate(node.value)]
+    return budget.constructor.construct_object(node, deep=True)
+
+
+_RANGE_HINTS = {
+    "loss_factor": "a loss factor (dimensionless, 0 < eta <= 2)",
+    "damping_ratio": "a fraction of critical damping (dimensionless, 0 < zeta < 1)",
+    "poisson_ratio": "a Poisson ratio (dimensionless, 0 <= mu < 0.5)",
+    "points": "a number of frequencies (integer, 10 to 20000)",
+    "damping_family": "a list of 1 to 12 fractions of critical damping",
+    "table": "a list of at least 2 rows",
+    "title": "a title of 1 to 200 characters",
+}
+
+
+def _friendly(err: Any) -> str:
+    typ = err["type"]
+    msg = err["msg"]
+    inp = err.get("input")
+    field = next((p for p in reversed(err["loc"]) if isinstance(p, str)), "")
+    if typ in ("greater_than", "greater_than_equal", "less_than", "less_than_equal",
+               "too_short", "too_long", "int_parsing", "float_parsing", "int_type",
+               "float_type", "int_from_float", "string_too_short", "string_too_long") and field in _RANGE_HINTS:
+        return f"expected {_RANGE_HINTS[field]}, got {inp!r}"
+    if typ == "extra_forbidden":
+        return "unknown field (check the spelling; see `reportgen schema`)"
+    if typ == "missing":
+        return "required field missing"
+    if typ in ("value_error", "assertion_error"):
+        return str(msg.split(", ", 1)[1] if msg.startswith("Value error, ") else msg)
+    if typ == "model_type" or typ == "dict_type":
+        return f"expected a mapping of fields, got {inp!r}"
+    if typ == "list_type":
+        return f"expected a list, got {inp!r}"
+    if typ == "string_pattern_mismatch":
+        return f"expected letters, digits, '_', '.' or '-' (at most 80, starting with a letter or digit), got {inp!r}"
+    if typ.startswith("literal_error"):
+        return f"expected {msg.removeprefix('Input should be ')}, got {inp!r}"
+    m = msg[0].lower() + msg[1:] if msg else typ
+    m = m.replace("input should be", "expected")
+    return f"{m}, got {inp!r}"
+
+
+def parse_yaml(text: str, file: str = "<string>") -> tuple[dict[str, Any], Located]:
+    """YAML text -> plain data and the position of every key and value."""
+    if not text.strip():
+        raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping (see `reportgen schema`)")
+    if len(text) > MAX_FILE_BYTES:
+        raise ScenarioError(file, 1, 1, "", f"file too large: {len(text)} characters, a scenario file may hold at most "
+                                            f"{MAX_FILE_BYTES}")
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except RecursionError:
+        raise ScenarioError(file, 1, 1, "", "YAML nested too deeply") from None
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line, col = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        problem = exc.problem or "invalid YAML"
+        raise ScenarioError(file, line, col, "", f"YAML syntax error: {problem}") from None
+    except yaml.YAMLError as exc:
+        raise ScenarioError(file, 1, 1, "", f"YAML error: {str(exc).splitlines()[0]}") from None
+    if node is None:
+        raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping")
+    if not isinstance(node, yaml.MappingNode):
+        line, col = _mark(node)
+        raise ScenarioError(file, line, col, "", "expected a YAML mapping of fields at the top level")
+    located = Located()
+    try:
+        data = _walk(node, (), located, file)
+    except ScenarioError:
+        raise
+    except yaml.YAMLError as exc:
+        raise ScenarioError(file, 1, 1, "", f"YAML error: {str(exc).splitlines()[0]}") from None
+    return data, located
+
+
+def validate(model_cls: Any, data: dict[str, Any], located: Located, file: str, prefix: tuple[Any, ...] = ()) -> Any:
+    """Validate plain data with a pydantic model; errors become one located ScenarioError.
+
+    ``prefix`` is the path of ``data`` inside the document (for embedded blocks)."""
+    try:
+        return model_cls.model_validate(data)
+    except ValidationError as exc:
+        errors = exc.errors(include_url=False)
+        placed = []
+        for e in errors:
+            loc = tuple(prefix) + tuple(e["loc"])
+            prefer_key = e["type"] == "extra_forbidden"
+            line, col = located.lookup(loc, prefer_key=prefer_key)
+            placed.append((e["type"] == "missing", line, col, loc, e))
+        # concrete value errors first (in document order), then missing fields
+        placed.sort(key=lambda t: (t[0], t[1], t[2]))
+        _, line, col, loc, e = placed[0]
+        path = ".".join(str(p) for p in loc)
+        raise ScenarioError(file, line, col, path, _friendly(e)) from None
