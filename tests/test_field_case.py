@@ -1,8 +1,6 @@
 """The NYC field-case scenario end to end: results.json against the 1975 text (§3)."""
 
-import json
-import subprocess
-import sys
+import math
 from pathlib import Path
 
 import pytest
@@ -59,5 +57,30 @@ def test_sdof_high_frequency_claim_asymptote(results):
     claims = [c for c in results["field"]["claims"] if c["id"] == "s4_8_hz_vs_25_hz"]
     visc = next(c for c in claims if c["model"].startswith("viscous") and "stated" in c["model"])
     solid = next(c for c in claims if c["model"].startswith("solid") and "laboratory" in c["model"])
-    assert abs(visc["difference_db"][-1] - 20 * __import__("math").log10(25 / 8)) < 0.6
-    assert abs(solid["difference_db"][-1] - 40 * __import__("math").log10(25 / 8)) < 0.2
+    # Tolerances (were 0.6 and 0.2 dB): in the last (1600 Hz) band r = f/f0 >= 10^(31.5/10)/25 = 56.5 for the
+    # 25 Hz design (3 x more for 8 Hz). The first-order departures from the asymptotes are
+    # viscous: 10 log10(1 + 1/(2 zeta r)^2) <= 0.0038 dB (zeta = 0.3) and 10 log10|1 - (2 - 4 zeta^2)/r^2| <= 0.0022 dB;
+    # solid:   10 log10(1 - 2/r^2) <= 0.0027 dB. Bounds 0.01 dB and 0.005 dB (measured 0.0044 and 0.0020 dB).
+    assert abs(visc["difference_db"][-1] - 20 * math.log10(25 / 8)) < 0.01
+    assert abs(solid["difference_db"][-1] - 40 * math.log10(25 / 8)) < 0.005
+    # and exactly: the band energy average of |T|^2 over the 1600 Hz band (IEC 61260-1 base-10 edges
+    # 10^(32/10 -+ 1/20) Hz) by scipy quad of eq. 2.49 (viscous) and eq. 2.47 (solid), written out here
+    assert visc["bands_nominal_hz"][-1] == 1600.0 and solid["bands_nominal_hz"][-1] == 1600.0
+    assert abs(visc["difference_db"][-1] - _band_il_difference_1600(0.3, "viscous")) < 1e-6
+    assert abs(solid["difference_db"][-1] - _band_il_difference_1600(0.04, "solid")) < 1e-6
+    assert "0.3 (stated)" in visc["model"] and "0.04 (laboratory)" in solid["model"]
+
+
+def _band_il_difference_1600(damping, kind):
+    """IL(8 Hz) - IL(25 Hz) [dB] in the 1600 Hz one-third-octave band, independent of reportgen."""
+    from scipy.integrate import quad
+
+    def t2(f, f0):
+        r = f / f0
+        if kind == "viscous":  # eq. 2.49: (1 + (2 zeta r)^2) / ((1 - r^2)^2 + (2 zeta r)^2)
+            return (1 + (2 * damping * r) ** 2) / ((1 - r * r) ** 2 + (2 * damping * r) ** 2)
+        return (1 + damping**2) / ((1 - r * r) ** 2 + damping**2)  # eq. 2.47, loss factor
+
+    lo, hi = 10 ** (32 / 10 - 1 / 20), 10 ** (32 / 10 + 1 / 20)
+    il = [-10 * math.log10(quad(t2, lo, hi, args=(f0,), epsabs=0, epsrel=1e-12)[0] / (hi - lo)) for f0 in (8.0, 25.0)]
+    return il[0] - il[1]

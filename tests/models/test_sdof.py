@@ -78,7 +78,15 @@ def test_asymptotes_approach_exact():
     # viscous: exact -> sqrt(1 + (2 z r)^2)/r^2; eq. 2.51 keeps 2 z / r, valid when 2 z r >> 1
     z = 0.3
     ex = sdof.transmissibility_viscous(f, 1.0, z)
-    assert_allclose(sdof.transmissibility_viscous_asymptote(f, 1.0, z) / ex, 1.0, rtol=6e-3)
+    # Closed form of the ratio (eq. 2.51 over eq. 2.49, x = 2 z r):
+    #   (2z/r) / [sqrt(1 + x^2)/sqrt((1 - r^2)^2 + x^2)] = x/sqrt(1 + x^2) * sqrt((1 - r^2)^2 + x^2)/r^2
+    #   = 1 - 1/(2x^2) - (1 - 2z^2)/r^2 + O(r^-4): -1.39e-4 - 0.82e-4 = -2.21e-4 at r = 100.
+    # Tolerance 2.5e-4 (was 6e-3, 27 times the largest deviation, at r = 100).
+    r = f / 1.0
+    x = 2 * z * r
+    ratio = x / np.sqrt(1 + x**2) * np.sqrt((1 - r**2) ** 2 + x**2) / r**2
+    assert_allclose(sdof.transmissibility_viscous_asymptote(f, 1.0, z) / ex, ratio, rtol=1e-12)
+    assert_allclose(sdof.transmissibility_viscous_asymptote(f, 1.0, z) / ex, 1.0, rtol=2.5e-4)
 
 
 def test_eq_4_1_as_printed_is_not_eq_2_47():
