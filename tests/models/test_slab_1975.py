@@ -494,10 +494,26 @@ def test_coincidence_cases_1_and_2(case1, case2):
     assert m.coincidence_frequency(*case1) is None
     fc = m.coincidence_frequency(*case2)
     assert fc == pytest.approx(200.0, rel=0.05)
+    # Exact closed form (gamma_1 = 0): rail curve Omega = 1 + k^4/kappa1 (eq. 2.2b) meets the mode-1
+    # curve Omega = eps + k^4/kappa2 (eq. 2.5a) at Omega = (k1 - eps k2)/(k1 - k2), f = f_or sqrt(Omega),
+    # with kappa1 = K_r/EI_r, kappa2 = rho_s omega_or^2/D, omega_or^2 = K_r/rho_r, eps = K_s/(rho_s omega_or^2)
+    # computed here from the fixture inputs: 205.879 Hz, to rounding (was: 5 % against printed values).
+    rail, slab = case2
+    wor2 = rail.fastener_stiffness / rail.mass_per_length
+    k1e = rail.fastener_stiffness / rail.bending_stiffness
+    k2e = slab.mass_per_area * wor2 / slab.bending_stiffness
+    eps = slab.support_stiffness / (slab.mass_per_area * wor2)
+    assert fc == pytest.approx(np.sqrt(wor2) / (2 * np.pi) * np.sqrt((k1e - eps * k2e) / (k1e - k2e)), rel=1e-12)
     # hand check with Appendix A printed values for case 2: kappa2 = .0430/1.4, eps = 0.01:
-    # Omega = (k1 - k2 eps)/(k1 - k2) -> f = 100 Hz * sqrt(Omega)
+    # Omega = (k1 - k2 eps)/(k1 - k2) -> f = 100 Hz * sqrt(Omega). The printed kappa2 goes with the printed
+    # D = 4.3e7 lb ft, the fixture with E_s h^3/12 = 4.2e7 (see test_kappa2_forms_agree_and_match_appendix_a):
+    # with kappa2 scaled by 4.3/4.2 the printed values give 206.36 Hz (+0.23 %). Tolerance 1 % (was 5 %):
+    # half a unit of the third printed figure of kappa1 or kappa2 moves f by 0.2 % each (k1 - k2 is 23 % of
+    # k1), f_or = 100 Hz printed vs 100.12 Hz in the fixture 0.12 %.
     k1, k2 = 0.0410, 0.0430 / 1.4
-    assert 100 * np.sqrt((k1 - 0.01 * k2) / (k1 - k2)) == pytest.approx(fc, rel=0.05)
+    assert 100 * np.sqrt((k1 - 0.01 * k2 * 4.3 / 4.2) / (k1 - k2 * 4.3 / 4.2)) == pytest.approx(fc, rel=0.01)
+    # uncorrected, the 2.2 % D mismatch is amplified to -3.4 % (198.90 Hz): still inside the old 5 %
+    assert 100 * np.sqrt((k1 - 0.01 * k2) / (k1 - k2)) == pytest.approx(fc * (1 - 0.0339), rel=0.001)
 
 
 def test_coincidence_general_mode_is_curve_intersection(case1):
