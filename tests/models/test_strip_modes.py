@@ -95,11 +95,46 @@ def test_large_kx_shapes_approach_eq_2_7(case1):
         assert rms[1] < rms[0] / 3
 
 
+def _eq_2_4_alpha_error(sm, kl, n, ms=None):
+    """|alpha_eq2.4 / alpha_exact - 1| of report mode n on the grid kl = kx L (strip index j = n, 0 for n = 1);
+    ``ms``: the FE modes already solved on that grid."""
+    L = sm.width
+    j = 0 if n == 1 else n  # report numbering omits the rocking mode
+    lam = (sm.solve(kl / L) if ms is None else ms).lam[:, j]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        err = np.abs(alpha_times_width(kl / L, n, L) / L / lam**0.25 - 1)
+    return np.where(kl > 0, err, 0.0) if n == 1 else err  # n = 1, kx = 0: 0/0 (both alpha = 0)
+
+
+def test_eq_2_4_within_the_2_percent_the_report_claims(case1):
+    """§2.2 (text before eq. 2.4): "For the values of parameters given in Appendix A, they [the
+    dispersion relations] are given to within 2% accuracy by" eq. 2.4. The report states no kx range
+    and draws the first four cross-modes (Fig. 2.3); checked here for report modes n = 1..5 over
+    kx L in [0, 200] against the FE eigenvalues (converged: 48 vs 192 elements differ by < 8e-5 in
+    alpha^4 up to kx L = 200, i.e. < 2e-5 in alpha, far below the 2 % being tested)."""
+    _, slab = case1
+    sm = StripModes(slab, n_elements=48)
+    kl = np.concatenate([np.linspace(0, 40, 801), np.linspace(41, 200, 160)])
+    ms = sm.solve(kl / slab.width)
+    for n in (1, 2, 3, 4, 5):
+        assert _eq_2_4_alpha_error(sm, kl, n, ms).max() < 0.02
+    # (gamma alone is not within 2 % beyond kx L ~ 60: 4.6 % at kx L = 200 for n = 2, where alpha ~ kx hides it;
+    # the claim is for the dispersion relation alpha(kx), and gamma is checked to kx L = 40 below.)
+
+
 def test_eq_2_4_accuracy_measured(case1):
-    """Eq. 2.4 claims 2 % for Appendix A values. Measured (n_elements=48, kxL in [0, 40],
-    report modes n = 1..5): max |alpha_eq2.4/alpha_exact - 1| = 1.357 % (n = 2 at kxL = 3.1);
-    n=3: 1.14 %, n=4: 0.94 %, n=5: 0.79 %, n=1 (gamma=0): 0.59 %. Gamma itself (n >= 2):
-    max 1.47 %. (Frequencies: D*alpha^4 is then in error by up to ~5.4 %.)"""
+    """The measured worst error of eq. 2.4 is 1.36 % (n = 2 near kx L = 3.1; docs, errata). Measured
+    (n_elements=48, kxL in [0, 40], report modes n = 1..5): n = 2: 1.357 %, n=3: 1.14 %, n=4: 0.94 %,
+    n=5: 0.79 %, n=1 (gamma=0): 0.63 % (at kx L = 0.13). Gamma itself (n >= 2): max 1.47 %.
+    (Frequencies: D*alpha^4 is then in error by up to ~5.4 %.)
+
+    The grid maximum is refined by a bounded scalar maximisation of the same error between the
+    grid neighbours of the worst point, so the check of "1.36 %" does not depend on where the grid
+    falls: the refined value moved the grid value by 7e-7 (the grid step 0.05 in kx L is ~ 1/60 of
+    the width of the error peak). Tolerance on 1.36 %: 5e-5 (half a unit of the last quoted digit)
+    + 1e-5 (FE error of alpha at kx L ~ 3: 48 vs 96 elements differ by 5e-8; grid refinement 7e-7)."""
+    from scipy.optimize import minimize_scalar
+
     _, slab = case1
     L = slab.width
     sm = StripModes(slab, n_elements=48)
@@ -108,13 +143,23 @@ def test_eq_2_4_accuracy_measured(case1):
     worst = 0.0
     for n in (1, 2, 3, 4, 5):
         j = 0 if n == 1 else n  # report numbering omits the rocking mode
-        sel = kl > 0 if n == 1 else slice(None)
-        err = np.abs(alpha_times_width(kl[sel] / L, n, L) / L / ms.lam[sel, j] ** 0.25 - 1)
-        worst = max(worst, err.max())
+        err = _eq_2_4_alpha_error(sm, kl, n, ms)
+        i = int(np.argmax(err))
+        refined = minimize_scalar(lambda x, n=n: -_eq_2_4_alpha_error(sm, np.array([x]), n)[0],
+                                  bounds=(kl[max(i - 1, 1)], kl[min(i + 1, kl.size - 1)]), method="bounded",
+                                  options={"xatol": 1e-8})
+        assert -refined.fun >= err[i] - 1e-12  # the refinement can only raise the grid maximum
+        # ... and by little: the grid resolves the peak (n >= 2: moved by < 1e-6). n = 1 peaks sharply at
+        # kx L = 0.13, between grid points 0.10 and 0.15: the grid misses 4.1e-4 there (0.59 % -> 0.63 %).
+        assert -refined.fun - err[i] < (5e-4 if n == 1 else 1e-5)
+        worst = max(worst, -refined.fun)
         if n >= 2:
             ge = np.abs(cross_wavenumber(kl / L, n, L) / ms.gamma4[:, j] ** 0.25 - 1)
             assert ge.max() < 0.0150
+        if n == 2:
+            assert abs(-refined.fun - 0.0136) < 5e-5 + 1e-5 and abs(refined.x - 3.1) < 0.1
     assert 0.0130 < worst < 0.0140
+    assert abs(worst - 0.0136) < 5e-5 + 1e-5  # n = 2 is the worst mode
 
 
 def test_cut_on_frequencies(case1):
