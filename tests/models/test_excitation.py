@@ -99,15 +99,30 @@ def test_interpolation_log_log_and_fill():
     assert got[0] == 0.0
 
 
-def test_iso3095_table_transcription():
-    # Secondary source: phonometry docs, REFERENCE_TRACK_ROUGHNESS_LIMIT_DB (citing ISO 3095, 6.2.5)
+def test_iso3095_levels_unverified_against_the_standard():
+    """The ISO 3095:2013 (6.2.5) limit LEVELS are UNVERIFIED: the standard's text was not available to
+    check them (a search of public documentation, code and pages on 2026-12-15 found no copy of the
+    table). The three level assertions below only check the transcription from the secondary source
+    they were copied from (the documentation of the ``phonometry`` package, REFERENCE_TRACK_ROUGHNESS_LIMIT_DB,
+    which cites ISO 3095 6.2.5): they catch a copying error, they do not verify the standard. The model
+    must keep saying so (the warning on ISO3095_2013_RAIL_ROUGHNESS_LIMIT, asserted below) until someone
+    checks the values against ISO 3095:2013 itself. Independent of either source: the wavelengths."""
+    import inspect
+
     table = dict(ex.ISO3095_2013_RAIL_ROUGHNESS_LIMIT)
     assert len(table) == 22
+    # transcription check against the secondary source only (see above)
     assert table[0.4] == 17.1 and table[0.1] == 4.9 and table[0.00315] == -11.0
     lam = [w for w, _ in ex.ISO3095_2013_RAIL_ROUGHNESS_LIMIT]
     lev = [v for _, v in ex.ISO3095_2013_RAIL_ROUGHNESS_LIMIT]
     assert lam == sorted(lam, reverse=True)
     assert lev == sorted(lev, reverse=True)
+    # independent: the wavelengths are the nominal one-third-octave series (ISO 266 / IEC 61260-1 base 10),
+    # exact centres 10^(-m/10) m for m = 4 .. 25 (0.398 m .. 3.16 mm), nominal values within 1.3 % of them
+    exact = 10.0 ** (-np.arange(4, 26) / 10)
+    np.testing.assert_allclose(lam, exact, rtol=0.013)
+    # the "unverified" label stays in the model until the values are checked against the standard
+    assert "NOT checked against the text of the" in inspect.getsource(ex)
 
 
 def test_iso3095_psd_at_band_centre():
