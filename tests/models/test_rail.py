@@ -64,3 +64,82 @@ def test_impedance_definition(case1):
     w = np.array([100.0, 1000.0])
     z = rl.point_impedance(rail, w)
     np.testing.assert_allclose(z * (-1j * w) * rl.point_receptance(rail, w), 1.0, rtol=1e-14)
+
+
+# ---------------------------------------------------------------------------
+# rigid_base_integrated_force_spectrum: the reference of every exact insertion loss
+# ---------------------------------------------------------------------------
+# Euler-Bernoulli rail on a continuous fastener bed (stiffness K_r* = K_r (1 - j delta_r) per unit
+# length) on a rigid floor, unit point force at x = 0, time dependence e^{-j w t}:
+#   EI w'''' - rho w^2 w + K_r* w = delta(x)  =>  W(k) = 1 / (EI k^4 - rho w^2 + K_r*)
+# The fastener line force is K_r* W(k); spread over the width L and integrated over x (Parseval, as
+# eq. 2.26-2.28 of the 1975 report): Pi_F/S_q = 1/(2 pi L) int_{-inf}^{inf} |K_r* W(k)|^2 dk.
+# Closed form: with a = EI, c = K_r* - rho w^2 (Im c = -K_r delta_r != 0), partial fractions
+#   1/|a k^4 + c|^2 = [1/(a k^4 + c) - 1/(a k^4 + conj c)] / (conj c - c), and
+#   int_{-inf}^{inf} dk/(a k^4 + c) = pi/sqrt(2) a^{-1/4} c^{-3/4} (principal branch; analytic in c off the
+#   negative real axis, the textbook value for c > 0), give
+#   Pi_F/S_q = |K_r*|^2/(2 pi L) * (-pi/sqrt(2)) a^{-1/4} Im(c^{-3/4}) / Im(c).
+
+
+def _rigid_base_quad(rail, width, f):
+    """Direct adaptive quadrature of the Euler-Bernoulli integrand above (even in k: 2 x int_0^inf)."""
+    w = 2 * np.pi * f
+    kr = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
+    c = kr - rail.mass_per_length * w**2
+    k0 = abs(c / rail.bending_stiffness) ** 0.25  # the peak of the integrand (free wave) lies near k0
+
+    def g(k):
+        return abs(kr / (rail.bending_stiffness * k**4 + c)) ** 2
+
+    # relative half-width of the peak in k: |Im c|/(4|c|); break the range at k0 (1 +- m h), m = 1, 10, 100
+    h = abs(c.imag) / (4 * abs(c))
+    br = sorted({0.0, k0, 4 * k0} | {k0 * (1 + s * m * h) for s in (-1, 1) for m in (1, 10, 100) if m * h < 0.5})
+    kw = dict(epsabs=0.0, epsrel=1e-12, limit=1000)
+    v = sum(quad(g, lo, hi, **kw)[0] for lo, hi in zip(br[:-1], br[1:], strict=True)) + quad(g, 4 * k0, np.inf, **kw)[0]
+    return 2 * v / (2 * np.pi * width)
+
+
+def _rigid_base_closed_form(rail, width, f):
+    w = 2 * np.pi * np.asarray(f, dtype=float)
+    kr = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
+    c = kr - rail.mass_per_length * w**2
+    a = rail.bending_stiffness
+    integral = -np.pi / np.sqrt(2) * a**-0.25 * np.imag(c**-0.75) / np.imag(c)
+    return np.abs(kr) ** 2 * integral / (2 * np.pi * width)
+
+
+@pytest.mark.parametrize("loss", [0.2, 0.02])
+def test_rigid_base_integrated_force_spectrum_vs_quad_and_closed_form(case1, loss):
+    rail, slab = case1
+    rail = dataclasses.replace(rail, fastener_loss_factor=loss)
+    f_or = rl.natural_frequency(rail) / (2 * np.pi)  # 100.1 Hz: the fastener resonance, sharpest there
+    f = np.array([0.5, 10.0, 50.0, 0.99 * f_or, f_or, 1.01 * f_or, 150.0, 300.0, 1000.0, 3000.0])
+    got = rl.rigid_base_integrated_force_spectrum(rail, slab.width, f)
+    ref = np.array([_rigid_base_quad(rail, slab.width, fi) for fi in f])
+    # the model's quad_vec asks for epsrel 1e-10 (measured agreement <= 4e-12), the reference quad 1e-12
+    np.testing.assert_allclose(got, ref, rtol=1e-9)
+    np.testing.assert_allclose(got, _rigid_base_closed_form(rail, slab.width, f), rtol=1e-9)
+    np.testing.assert_allclose(ref, _rigid_base_closed_form(rail, slab.width, f), rtol=1e-10)
+
+
+def test_rigid_base_integrated_force_spectrum_static_and_high_frequency_limits(case1):
+    rail, slab = case1
+    L = slab.width
+    # static, undamped: 1/(pi L) int_0^inf dk/(1 + k^4/kappa1)^2 = 3 kappa1^(1/4)/(8 sqrt 2 L)
+    # (int_0^inf du/(1 + u^4)^2 = 3 pi/(8 sqrt 2), Gradshteyn & Ryzhik 3.241.4)
+    r0 = dataclasses.replace(rail, fastener_loss_factor=0.0)
+    k1 = rl.kappa1(r0)
+    assert rl.rigid_base_integrated_force_spectrum(r0, L, 1e-3)[0] == pytest.approx(
+        3 * k1**0.25 / (8 * np.sqrt(2) * L), rel=1e-8)
+    # far above omega_or (R = rho w^2 >> K_r): c = -R - j K_r delta_r lies just below the negative real axis,
+    # c^(-3/4) -> R^(-3/4) e^(3 j pi/4), Im c^(-3/4) -> R^(-3/4)/sqrt 2, so the closed form tends to
+    #   Pi_F/S_q -> |K_r*|^2 / (4 L K_r delta_r EI^(1/4) R^(3/4)),  a w^(-3/2) decay (15 dB/decade),
+    # with relative corrections O(K_r/R) = O((f_or/f)^2) = 1e-5 at 30 kHz
+    f = np.array([3000.0, 30000.0])
+    v = rl.rigid_base_integrated_force_spectrum(rail, L, f)
+    kr = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
+    big_r = rail.mass_per_length * (2 * np.pi * f[1]) ** 2
+    asym = abs(kr) ** 2 / (4 * L * rail.fastener_stiffness * rail.fastener_loss_factor
+                           * rail.bending_stiffness**0.25 * big_r**0.75)
+    assert v[1] == pytest.approx(asym, rel=1e-4)
+    assert 10 * np.log10(v[0] / v[1]) == pytest.approx(15.0, abs=0.01)
