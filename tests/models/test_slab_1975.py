@@ -536,3 +536,118 @@ def test_parameter_records_are_plain_si():
     assert p.kappa1 == pytest.approx(20.0)
     assert p.omega_or == pytest.approx(np.sqrt(2e6))
     assert p.beta == pytest.approx(50.0 / 1500.0)
+
+
+# ---------------------------------------------------------------------------
+# Functions tested alone (issue 12): uncoupled dispersion, high damping, several modes
+# ---------------------------------------------------------------------------
+
+
+def test_uncoupled_rail_dispersion_is_beam_on_foundation(case1):
+    # Euler-Bernoulli rail on the fastener bed: rho_r w^2 = EI_r k^4 + K_r, so
+    # Lambda_r = w^2/w_or^2 = (EI_r k^4 + K_r)/K_r with w_or^2 = K_r/rho_r (eq. 2.2, written out here)
+    rail, _ = case1
+    k = np.array([0.0, 0.3, 1.0, 2.5, 7.0])
+    expected = (rail.bending_stiffness * k**4 + rail.fastener_stiffness) / rail.fastener_stiffness
+    kappa1 = rail.fastener_stiffness / rail.bending_stiffness
+    np.testing.assert_allclose(m.uncoupled_rail_dispersion(k, kappa1), expected, rtol=1e-13)
+    # and the wavenumber of the free rail wave at w (eq. 2.2b by a root-finder on the beam equation)
+    from scipy.optimize import brentq
+
+    w = 2.0 * np.sqrt(rail.fastener_stiffness / rail.mass_per_length)
+    kf = brentq(lambda x: rail.bending_stiffness * x**4 + rail.fastener_stiffness - rail.mass_per_length * w**2,
+                0.0, 50.0, xtol=1e-14)
+    assert float(m.uncoupled_rail_dispersion(kf, kappa1)) == pytest.approx(4.0, rel=1e-12)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3])
+def test_uncoupled_slab_dispersion_is_plate_strip_on_foundation(case1, n):
+    # Slab mode n: rho_s w^2 = D alpha^4 + K_s with alpha^4 = kx^4 + gamma_n^4 (eq. 2.5a/b, B.5) and
+    # gamma_n from eq. 2.4 evaluated by hand here; Lambda_s = w^2/w_or^2, w_or^2 = K_r/rho_r.
+    rail, slab = case1
+    L = slab.width
+    k = np.array([0.0, 0.5, 2.0, 6.0])
+    g4 = 0.0 if n == 1 else (n * np.pi / L) ** 4 * ((1 - 1 / (2 * n)) ** 4 + 2 * (k * L / (n * np.pi)) ** 2)
+    wor2 = rail.fastener_stiffness / rail.mass_per_length
+    expected = (slab.bending_stiffness * (k**4 + g4) + slab.support_stiffness) / slab.mass_per_area / wor2
+    p = m.derived_parameters(rail, slab)
+    got = m.uncoupled_slab_dispersion(k, n, L, p.kappa2, p.omega_os, p.omega_or)
+    np.testing.assert_allclose(got, expected, rtol=1e-12)
+    # against the exact plate-strip eigenvalues (FE of eq. B.3/B.4): eq. 2.4's 2 % in alpha gives at most
+    # (1.0136^4 - 1) = 5.5 % in D alpha^4 and less in Lambda_s (the K_s term is exact)
+    from reportgen.models.strip_modes import StripModes
+
+    lam = StripModes(slab, 48).solve(k).lam[:, 0 if n == 1 else n]
+    exact = (slab.bending_stiffness * lam + slab.support_stiffness) / slab.mass_per_area / wor2
+    sel = k > 0 if n == 1 else slice(None)  # n = 1, kx = 0: both are the rigid-body value
+    assert np.all(np.abs(got[sel] / exact[sel] - 1) < 0.055)
+
+
+def test_high_damping_alone_against_exact_first_mode_integral(case1):
+    # eq. 2.33 (resonant eq. 2.29 + nonresonant eq. 2.39) against the exact mode-1 integral of eq. 2.28
+    # (quad of the equations of motion C.5, _exact_first_mode_pi), Appendix A damping (delta_r = 0.2,
+    # delta_s = 0.1): §2.6.2 says the resonant term alone "will be in error" for high damping because it
+    # omits the nonresonant response. Measured: resonant alone is 10-14 % low for 3 <= w/w_os <= 8; with
+    # the nonresonant term the error is at most 11.6 % (w = 3 w_os) and smaller than without it at every
+    # one of these frequencies. Bound 12 %. (At 2 w_os the sum overshoots by 37 %: outside the range.)
+    rail, slab = case1
+    p = m.derived_parameters(rail, slab)
+    for ratio in (3.0, 4.0, 5.0, 6.0, 8.0):
+        w = ratio * p.omega_os
+        exact = _exact_first_mode_pi(w, rail, slab)
+        high = float(m.integrated_spectrum_high_damping(w, rail, slab))
+        light = float(m.integrated_spectrum_light_damping(w, rail, slab))
+        assert abs(high / exact - 1) < 0.12
+        assert abs(high / exact - 1) < abs(light / exact - 1)
+
+
+def _exact_mode_n_pi(w, rail, slab, n, psi):
+    """Exact mode-n integral of eq. 2.28 (C.5, C.10b/c with psi_n and gamma_n of eq. 2.4), by quad:
+    (1 + ds^2) eps^2 psi^2 / L * (1/2pi) int dk / |P|^2,
+    P = (Lr - W - j dr)(Ls - W - j es) - b psi^2, Ls = (k^4 + gamma_n^4)/k2 + eps + b psi^2,
+    es = ds eps + dr b psi^2 (the generalisation of _exact_first_mode_pi, written out here)."""
+    rho_r, ei, kr, dr = rail.mass_per_length, rail.bending_stiffness, rail.fastener_stiffness, rail.fastener_loss_factor
+    rho_s, d, L, ks, ds = slab.mass_per_area, slab.bending_stiffness, slab.width, slab.support_stiffness, slab.support_loss_factor
+    wor2, wos2 = kr / rho_r, ks / rho_s
+    k1, k2, b = kr / ei, rho_s * wor2 / d, rho_r / (L * rho_s)
+    om, eps = w**2 / wor2, wos2 / wor2
+    es = ds * eps + dr * b * psi**2
+
+    def g4(k):
+        return 0.0 if n == 1 else (n * np.pi / L) ** 4 * ((1 - 1 / (2 * n)) ** 4 + 2 * (k * L / (n * np.pi)) ** 2)
+
+    def f(k):
+        lr = 1 + k**4 / k1
+        ls = (k**4 + g4(k)) / k2 + eps + b * psi**2
+        return 1.0 / abs((lr - om - 1j * dr) * (ls - om - 1j * es) - b * psi**2) ** 2
+
+    from scipy.optimize import brentq
+
+    pts = [x**0.25 for x in (k1 * (om - 1),) if x > 0]
+    if (om - eps - b * psi**2) * k2 - g4(0.0) > 0:  # slab branch: (k^4 + gamma^4) = k2 (om - eps - b psi^2)
+        pts.append(brentq(lambda k: k**4 + g4(k) - k2 * (om - eps - b * psi**2), 0.0, 1e3))
+    pts = sorted(pts)
+    kmax = 20 * max(pts + [k1**0.25])
+    v = quad(f, 0, kmax, points=pts, limit=4000, epsabs=0, epsrel=1e-9)[0] + quad(f, kmax, np.inf)[0]
+    return (1 + ds**2) * eps**2 * psi**2 / L * 2 * v / (2 * np.pi)
+
+
+@pytest.mark.parametrize("ratio", [1.5 * 10.02, 3.0 * 10.02])
+def test_light_damping_total_three_modes_matches_exact_mode_sum(case1, ratio):
+    # eq. 2.29a with three modes against the sum of the exact mode integrals (light damping, as in
+    # test_light_damping_matches_exact_first_mode_integral; same 5 % for the same O(beta) and
+    # O(damping/coupling) residuals; measured <= 3.5 % per mode). psi_2, psi_3 are illustrative values of
+    # psi_n(y0). Frequencies above the cut-on of modes 2 and 3 (1.5 and 3 w_or), where they contribute.
+    rail, slab = case1
+    rail = replace(rail, fastener_loss_factor=0.005)
+    slab = replace(slab, support_loss_factor=0.005)
+    psis = (1.0, 0.8, -0.6)
+    w = ratio * m.derived_parameters(rail, slab).omega_os
+    total = float(m.integrated_spectrum_light_damping_total(w, rail, slab, psis))
+    exact = [_exact_mode_n_pi(w, rail, slab, n, psi) for n, psi in enumerate(psis, start=1)]
+    assert total == pytest.approx(sum(exact), rel=0.05)
+    for n, psi in enumerate(psis, start=1):
+        assert float(m.integrated_spectrum_light_damping(w, rail, slab, n=n, psi=psi)) == pytest.approx(
+            exact[n - 1], rel=0.05)
+    # the higher modes matter here (the check is not carried by mode 1 alone)
+    assert sum(exact[1:]) > 0.1 * exact[0]
