@@ -170,3 +170,62 @@ def test_higher_cross_mode_peaks(tie_system):
     near = t.eq_2_58_integrated_spectrum(np.array([0.9 * w2, w2, 1.1 * w2]), rail, ties,
                                          m["gamma"], m["psi_y0"])
     assert near[1] > near[0] and near[1] > near[2]
+
+
+def test_eq_2_56_printed_formula_by_hand(tie_system):
+    # eq. 2.56 as printed, evaluated here with complex arithmetic at kx != 0, w != 0, three modes:
+    #   w_or^4 (1 + dr^2) psi^2 / |w_or^2 (1 - j dr) + EI/rho_r kx^4 - w^2|^2
+    #   * w_os^4 (1 + ds^2) / |w_os^2 (1 - j ds) + D/rho_s gamma^4 - w^2|^2
+    # The rail factor is |K_r* / (EI k^4 - rho_r w^2 + K_r*)|^2, the force transmissibility of the rail on its
+    # fasteners (Euler-Bernoulli); the tie factor at gamma = 0 is the SDOF |T_F|^2 of eq. 2.47.
+    rail, ties = tie_system
+    m = t.tie_cross_modes(ties, 3)
+    g, psi = np.asarray(m["gamma"]), np.asarray(m["psi_y0"])
+    wor2 = rail.fastener_stiffness / rail.mass_per_length
+    wos2 = ties.support_stiffness / ties.mass_per_area
+    dr, ds = rail.fastener_loss_factor, ties.support_loss_factor
+    for kx, w in ((0.7, 120.0), (2.0, 400.0), (0.1, 0.5 * math.sqrt(wos2))):
+        got = t.eq_2_56_force_spectrum(kx, w, rail, ties, g, psi)
+        rail_f = wor2**2 * (1 + dr**2) / abs(wor2 * (1 - 1j * dr) + rail.bending_stiffness / rail.mass_per_length
+                                             * kx**4 - w**2) ** 2
+        tie_f = wos2**2 * (1 + ds**2) / np.abs(wos2 * (1 - 1j * ds) + ties.bending_stiffness / ties.mass_per_area
+                                               * g**4 - w**2) ** 2
+        np.testing.assert_allclose(got, rail_f * psi**2 * tie_f, rtol=1e-12)
+        kr = rail.fastener_stiffness * (1 - 1j * dr)
+        assert rail_f == pytest.approx(abs(kr / (rail.bending_stiffness * kx**4 - rail.mass_per_length * w**2 + kr))
+                                       ** 2, rel=1e-12)
+        tf2 = wos2**2 * (1 + ds**2) / ((w**2 - wos2) ** 2 + ds**2 * wos2**2)  # eq. 2.47 squared
+        assert tie_f[0] == pytest.approx(tf2, rel=1e-12) and g[0] == 0.0
+
+
+def test_eq_2_57_printed_formula_with_quad(tie_system):
+    # eq. 2.57 as printed at w != 0 with three modes; its kx integral by scipy quad here:
+    #   sum_n (1 + ds^2)(1 + dr^2) L psi_n^2 / ((1 - w^2/w_os^2 + D gamma_n^4/K_s)^2 + ds^2)
+    #   * (1/2pi) int dk / ((1 + k^4/kappa1)^2 + dr^2)
+    rail, ties = tie_system
+    m = t.tie_cross_modes(ties, 3)
+    g, psi = np.asarray(m["gamma"]), np.asarray(m["psi_y0"])
+    k1 = rail.fastener_stiffness / rail.bending_stiffness
+    dr, ds = rail.fastener_loss_factor, ties.support_loss_factor
+    integral = 2 * integrate.quad(lambda k: 1 / ((1 + k**4 / k1) ** 2 + dr**2), 0, np.inf, epsabs=0,
+                                  epsrel=1e-12)[0] / (2 * math.pi)
+    omega = np.array([30.0, 150.0, float(m["omega"][2]), 900.0])
+    wos2 = ties.support_stiffness / ties.mass_per_area
+    den = (1 - omega[:, None] ** 2 / wos2 + ties.bending_stiffness / ties.support_stiffness * g**4) ** 2 + ds**2
+    expected = np.sum((1 + ds**2) * (1 + dr**2) * ties.width * psi**2 / den, axis=1) * integral
+    np.testing.assert_allclose(t.eq_2_57_integrated_spectrum(omega, rail, ties, g, psi), expected, rtol=1e-10)
+    # Away from w = 0 the kx integral of eq. 2.56 is not eq. 2.57 (which drops -rho_r w^2 from the rail
+    # factor, the chaining of §2.10, valid well below the rail resonance). Their ratio is the ratio of the
+    # rail integrals int |K*/(EI k^4 + c)|^2 dk at c = K* - rho w^2 and at c = K*, in closed form
+    # (partial fractions, see tests/models/test_rail.py): Im(c^(-3/4))/Im(c), here at w = 0.3 w_or.
+    wor = math.sqrt(rail.fastener_stiffness / rail.mass_per_length)
+    w = 0.3 * wor
+    v = integrate.quad(lambda k: t.eq_2_56_force_spectrum(k, w, rail, ties, g, psi).sum(), -np.inf, np.inf,
+                       epsabs=0, epsrel=1e-11)[0] / (2 * math.pi)
+    e57 = float(t.eq_2_57_integrated_spectrum(w, rail, ties, g, psi))
+    kr = rail.fastener_stiffness * (1 - 1j * dr)
+
+    def shape(c):
+        return np.imag(c**-0.75) / np.imag(c)
+
+    assert ties.width * v / e57 == pytest.approx(shape(kr - rail.mass_per_length * w**2) / shape(kr), rel=1e-8)
