@@ -64,3 +64,26 @@ def test_mode_shape_limit_normalisation():
     # printed shape has norm L/2, not the L of eq. 2.8b; "unit" restores L
     assert np.trapezoid(psi**2, y) == pytest.approx(L / 2, rel=1e-6)
     assert np.trapezoid(cm.mode_shape_large_kx(y, 3, L, "unit") ** 2, y) == pytest.approx(L, rel=1e-6)
+
+
+def test_mode_shape_large_kx_against_exact_strip_modes(case1):
+    # eq. 2.7 is the large-kx limit of the exact cross-modes (eq. B.3/B.4, solved by Hermite-cubic FE,
+    # reportgen.models.strip_modes, itself checked against the roots of the exact frequency determinant).
+    # With the eq. 2.8b norm ("unit") the rms difference over the width shrinks as kx L grows: measured
+    # j = 2: 0.170 -> 0.042, j = 3: 0.231 -> 0.047 (kx L = 3 -> 30); bounds 0.05 and a factor 3.
+    from reportgen.models.strip_modes import StripModes
+
+    _, slab = case1
+    L = slab.width
+    sm = StripModes(slab, n_elements=64)
+    y = np.linspace(0, L, 401)
+    p = sm.psi_at(sm.solve(np.array([3.0, 30.0]) / L), y)
+    for n in (2, 3):
+        ref = cm.mode_shape_large_kx(y, n, L, "unit")
+        rms = np.sqrt(np.mean((p[:, :, n] - ref) ** 2, axis=1))
+        assert rms[1] < 0.05 and rms[1] < rms[0] / 3
+        # edge value: as printed (-1, "edge") and -sqrt 2 with the eq. 2.8b norm; the exact modes at
+        # kx L = 30 have psi(0) < 0 like eq. 2.7 (Figs. 2.4/2.5)
+        assert cm.mode_shape_large_kx(0.0, n, L) == -1.0 and p[1, 0, n] < 0
+    # several modes at once: shape n.shape + y.shape
+    assert cm.mode_shape_large_kx(y, np.array([2, 3, 4]), L).shape == (3, y.size)
