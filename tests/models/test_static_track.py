@@ -125,7 +125,10 @@ def test_train_extremes_bogie_exceeds_single(rail_a):
 
     best = max(-minimize_scalar(lambda x: -w_train(x), bounds=(p, p + a), method="bounded",
                                 options={"xatol": 1e-9}).fun for p in pos[::2])
-    assert r["max_deflection"] <= best * (1 + 1e-12)
+    # a grid maximum of the exact superposition cannot exceed the true one; the 1e-5 allows for linear
+    # interpolation of tabulated single-wheel lines (convex there: overshoot <= (beta h)^2/8 ~ 5e-6 for a
+    # table step h = 12/(2000 beta), the influence-line API on main) -- still 16 x tighter than the grid bound
+    assert r["max_deflection"] <= best * (1 + 1e-5)
     assert r["max_deflection"] == pytest.approx(best, rel=1.6e-4)
     assert r["max_deflection"] < 1.2 * expected
 
