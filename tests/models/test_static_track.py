@@ -232,6 +232,27 @@ def test_two_layer_equilibrium(case1):
     assert total == pytest.approx(expected, rel=2e-3)
 
 
+def test_two_layer_effective_modulus_away_from_limits(case1):
+    # Direct solution of the static two-layer system at wavenumber k (no limit taken): rail line (the
+    # rail's own bending is not part of k_eff) on fasteners K_r, on a slab strip of width chi L with plate
+    # stiffness D per unit width on supports K_s per unit area. Equilibrium of the two layers for a unit
+    # harmonic line load F on the rail:
+    #   K_r (w_r - w_s) = F,   chi L (D k^4 + K_s) w_s = K_r (w_r - w_s)   =>   k_eff = F / w_r,
+    # solved with numpy.linalg.solve. Values where the three stiffnesses are of the same order:
+    # D k^4 ~ K_s at k = (K_s/D)^(1/4) and chi L K_s ~ K_r.
+    rail, slab = case1
+    kr, d, L, ks = rail.fastener_stiffness, slab.bending_stiffness, slab.width, slab.support_stiffness
+    k0 = (ks / d) ** 0.25
+    for chi in (0.5, 0.8):
+        for k in (0.3 * k0, k0, 2.0 * k0):
+            a = np.array([[kr, -kr], [-kr, kr + chi * L * (d * k**4 + ks)]])
+            w_r, _ = np.linalg.solve(a, np.array([1.0, 0.0]))
+            got = float(st.two_layer_effective_modulus(k, kr, d, L, ks, chi))
+            assert got == pytest.approx(1.0 / w_r, rel=1e-12)
+            # away from both limits: strictly softer than either layer alone
+            assert got < min(kr, chi * L * (d * k**4 + ks))
+
+
 def test_two_layer_width_fraction_and_slab_stiffening(case1):
     rail, slab = case1
     p = 5e4
@@ -275,24 +296,3 @@ def test_checks():
     low = st.check_resonance_band(7.9)
     assert not low.passed and low.limit == 8.0 and "static-load" in low.reason
     assert not st.check_resonance_band(25.1).passed
-
-
-def test_two_layer_effective_modulus_away_from_limits(case1):
-    # Direct solution of the static two-layer system at wavenumber k (no limit taken): rail line (the
-    # rail's own bending is not part of k_eff) on fasteners K_r, on a slab strip of width chi L with plate
-    # stiffness D per unit width on supports K_s per unit area. Equilibrium of the two layers for a unit
-    # harmonic line load F on the rail:
-    #   K_r (w_r - w_s) = F,   chi L (D k^4 + K_s) w_s = K_r (w_r - w_s)   =>   k_eff = F / w_r,
-    # solved with numpy.linalg.solve. Values where the three stiffnesses are of the same order:
-    # D k^4 ~ K_s at k = (K_s/D)^(1/4) and chi L K_s ~ K_r.
-    rail, slab = case1
-    kr, d, L, ks = rail.fastener_stiffness, slab.bending_stiffness, slab.width, slab.support_stiffness
-    k0 = (ks / d) ** 0.25
-    for chi in (0.5, 0.8):
-        for k in (0.3 * k0, k0, 2.0 * k0):
-            a = np.array([[kr, -kr], [-kr, kr + chi * L * (d * k**4 + ks)]])
-            w_r, _ = np.linalg.solve(a, np.array([1.0, 0.0]))
-            got = float(st.two_layer_effective_modulus(k, kr, d, L, ks, chi))
-            assert got == pytest.approx(1.0 / w_r, rel=1e-12)
-            # away from both limits: strictly softer than either layer alone
-            assert got < min(kr, chi * L * (d * k**4 + ks))
