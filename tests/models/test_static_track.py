@@ -11,6 +11,7 @@ import math
 import numpy as np
 import pytest
 from scipy import integrate
+from scipy.optimize import minimize_scalar
 
 from reportgen.models import static_track as st
 
@@ -114,6 +115,25 @@ def test_train_extremes_bogie_exceeds_single(rail_a):
     expected = single + st.winkler_deflection(a, 60e3, ei, k)
     # the maximum lies under an axle or between the two axles of a truck
     assert r["max_deflection"] >= expected * (1 - 1e-12)
+    # Independent maximum: superpose Hetenyi's closed form (Ch. II, eq. 11, written out here) for every
+    # axle of the train and maximise with a bounded scalar optimiser between the two axles of each truck
+    # (here the maximum lies between them, not under one). The grid maximum can only fall short of the
+    # true one, by at most |w''| dx^2/8 <= 2 beta^2 w (dx/2)^2/2 = (beta dx)^2/4 = (2 pi/256)^2/4 = 1.5e-4
+    # relative (grid dx = 2 pi/(256 beta), |w''| <= 2 beta^2 w per load); measured 1.8e-5.
+    # Bound tightened from 1.2 x (superposed peak) to rel 1.6e-4 of the true maximum.
+    beta = (k / (4 * ei)) ** 0.25
+
+    def w_train(x):
+        d = np.abs(x - pos)
+        return float(np.sum(60e3 * beta / (2 * k) * np.exp(-beta * d) * (np.cos(beta * d) + np.sin(beta * d))))
+
+    best = max(-minimize_scalar(lambda x: -w_train(x), bounds=(p, p + a), method="bounded",
+                                options={"xatol": 1e-9}).fun for p in pos[::2])
+    # a grid maximum of the exact superposition cannot exceed the true one; the 1e-5 allows for linear
+    # interpolation of tabulated single-wheel lines (convex there: overshoot <= (beta h)^2/8 ~ 5e-6 for a
+    # table step h = 12/(2000 beta), the influence-line API on main) -- still 16 x tighter than the grid bound
+    assert r["max_deflection"] <= best * (1 + 1e-5)
+    assert r["max_deflection"] == pytest.approx(best, rel=1.6e-4)
     assert r["max_deflection"] < 1.2 * expected
 
 
@@ -214,6 +234,27 @@ def test_two_layer_equilibrium(case1):
     total = 2.0 * np.trapezoid(w, x)
     expected = p * (1.0 / rail.fastener_stiffness + 1.0 / (0.5 * slab.width * slab.support_stiffness))
     assert total == pytest.approx(expected, rel=2e-3)
+
+
+def test_two_layer_effective_modulus_away_from_limits(case1):
+    # Direct solution of the static two-layer system at wavenumber k (no limit taken): rail line (the
+    # rail's own bending is not part of k_eff) on fasteners K_r, on a slab strip of width chi L with plate
+    # stiffness D per unit width on supports K_s per unit area. Equilibrium of the two layers for a unit
+    # harmonic line load F on the rail:
+    #   K_r (w_r - w_s) = F,   chi L (D k^4 + K_s) w_s = K_r (w_r - w_s)   =>   k_eff = F / w_r,
+    # solved with numpy.linalg.solve. Values where the three stiffnesses are of the same order:
+    # D k^4 ~ K_s at k = (K_s/D)^(1/4) and chi L K_s ~ K_r.
+    rail, slab = case1
+    kr, d, L, ks = rail.fastener_stiffness, slab.bending_stiffness, slab.width, slab.support_stiffness
+    k0 = (ks / d) ** 0.25
+    for chi in (0.5, 0.8):
+        for k in (0.3 * k0, k0, 2.0 * k0):
+            a = np.array([[kr, -kr], [-kr, kr + chi * L * (d * k**4 + ks)]])
+            w_r, _ = np.linalg.solve(a, np.array([1.0, 0.0]))
+            got = float(st.two_layer_effective_modulus(k, kr, d, L, ks, chi))
+            assert got == pytest.approx(1.0 / w_r, rel=1e-12)
+            # away from both limits: strictly softer than either layer alone
+            assert got < min(kr, chi * L * (d * k**4 + ks))
 
 
 def test_two_layer_width_fraction_and_slab_stiffening(case1):
