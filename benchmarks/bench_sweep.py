@@ -15,7 +15,7 @@ SWEEP = f"""schema_version: 1
 kind: sweep
 name: bench_sweep
 title: "1000-design benchmark sweep"
-base: {(ROOT / 'scenarios' / 'manning1975_case1.yaml').as_posix()}
+base: {(ROOT / "scenarios" / "manning1975_case1.yaml").as_posix()}
 frequency: {{min: "10 Hz", max: "180 Hz", points: 60, spacing: log}}
 metrics: [pi_f_10_175_db, il_exact_10_175_db]
 sweep:
@@ -45,10 +45,12 @@ def main() -> None:
     dt, dc = time.perf_counter() - t0, cpu() - c0
     n = r["n_designs"]
     bad = sum(1 for s in r["grid"]["samples"] if s["error"] is not None)
-    print(f"sweep of {n} exact-model designs on {workers} workers: {dt:.1f} s "
-          f"({dt / n * 1e3:.1f} ms per design, {dt * workers / n * 1e3:.1f} ms per design per core; target <= 60 s, "
-          f"120 ms per design per core); CPU {dc * 1e3 / n:.1f} ms per design; load average before/after "
-          f"{load0:.2f}/{os.getloadavg()[0]:.2f}; {bad} failed designs")
+    print(
+        f"sweep of {n} exact-model designs on {workers} workers: {dt:.1f} s "
+        f"({dt / n * 1e3:.1f} ms per design, {dt * workers / n * 1e3:.1f} ms per design per core; target <= 60 s, "
+        f"120 ms per design per core); CPU {dc * 1e3 / n:.1f} ms per design; load average before/after "
+        f"{load0:.2f}/{os.getloadavg()[0]:.2f}; {bad} failed designs"
+    )
 
 
 if __name__ == "__main__":

@@ -1,3 +1,5 @@
-from reportgen.cli import main
 import sys
+
+from reportgen.cli import main
+
 sys.exit(main())

@@ -28,6 +28,7 @@ from reportgen.scenario import Excitation, Scenario, sha256_text
 
 RESULTS_SCHEMA_VERSION = 1
 
+
 @lru_cache(maxsize=1)
 def _versions() -> tuple[tuple[str, str], ...]:
     from importlib.metadata import version
@@ -56,7 +57,9 @@ def _compute_slab(track: TrackAssembly, f: np.ndarray, excitation: Excitation | 
 
 #: ``track.system`` -> the analysis of its full (wavenumber-domain) model.
 FULL_MODELS: dict[str, Callable[[TrackAssembly, np.ndarray, Excitation | None, bool], dict[str, Any]]] = {
-    "floating_slab": _compute_slab, "floating_ties": _compute_ties}
+    "floating_slab": _compute_slab,
+    "floating_ties": _compute_ties,
+}
 
 
 def _full_model(parts: DesignParts, f: np.ndarray, sc: Scenario, full: bool) -> tuple[str, dict[str, Any]] | None:
@@ -113,7 +116,8 @@ def compute(sc: Scenario, scenario_text: str, *, full: bool = True) -> DesignRes
     if pas is not None:
         results["passage"] = pas
         results["derived"]["passage_frequencies_hz"] = [
-            {k: p[k] for k in ("speed_m_per_s", "car", "truck_pair", "axle")} for p in pas["passbys"]]
+            {k: p[k] for k in ("speed_m_per_s", "car", "truck_pair", "axle")} for p in pas["passbys"]
+        ]
         results["checks"].append(pas["check"])
     fld = field_analysis.compute_field(sc.field, f0) if full else None
     if fld is not None:

@@ -78,7 +78,22 @@ def register(kind: Kind) -> None:
 
 
 register(Kind("design", "reportgen.scenario:Scenario", "reportgen.compute:compute", "reportgen.report.render:render_report"))
-register(Kind("comparison", "reportgen.comparison.schema:Comparison", "reportgen.comparison.compute:compute",
-              "reportgen.comparison:render", "reportgen.comparison.schema:after_load", render_typed=True))
-register(Kind("sweep", "reportgen.sweep.schema:SweepScenario", "reportgen.sweep:compute", "reportgen.sweep:render",
-              "reportgen.sweep.engine:after_load"))
+register(
+    Kind(
+        "comparison",
+        "reportgen.comparison.schema:Comparison",
+        "reportgen.comparison.compute:compute",
+        "reportgen.comparison:render",
+        "reportgen.comparison.schema:after_load",
+        render_typed=True,
+    )
+)
+register(
+    Kind(
+        "sweep",
+        "reportgen.sweep.schema:SweepScenario",
+        "reportgen.sweep:compute",
+        "reportgen.sweep:render",
+        "reportgen.sweep.engine:after_load",
+    )
+)

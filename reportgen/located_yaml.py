@@ -31,6 +31,7 @@ class ScenarioError(Exception):
         where = f"{path}: " if path else ""
         super().__init__(f"{file}:{line}:{col}: {where}{message}")
 
+
 class Located:
     """Positions (1-based line, column) of every value and key in a YAML document."""
 
@@ -65,9 +66,14 @@ class _Budget:
         self.nodes += 1
         if self.nodes > MAX_NODES:
             line, col = _mark(node)
-            raise ScenarioError(self.file, line, col, "",
-                                f"YAML document too large: more than {MAX_NODES} values once aliases are expanded "
-                                "(nested aliases?); a scenario holds a few hundred")
+            raise ScenarioError(
+                self.file,
+                line,
+                col,
+                "",
+                f"YAML document too large: more than {MAX_NODES} values once aliases are expanded "
+                "(nested aliases?); a scenario holds a few hundred",
+            )
         if depth > MAX_DEPTH:
             line, col = _mark(node)
             raise ScenarioError(self.file, line, col, "", f"YAML nested too deeply: more than {MAX_DEPTH} levels")
@@ -113,9 +119,25 @@ def _friendly(err: Any) -> str:
     msg = err["msg"]
     inp = err.get("input")
     field = next((p for p in reversed(err["loc"]) if isinstance(p, str)), "")
-    if typ in ("greater_than", "greater_than_equal", "less_than", "less_than_equal",
-               "too_short", "too_long", "int_parsing", "float_parsing", "int_type",
-               "float_type", "int_from_float", "string_too_short", "string_too_long") and field in _RANGE_HINTS:
+    if (
+        typ
+        in (
+            "greater_than",
+            "greater_than_equal",
+            "less_than",
+            "less_than_equal",
+            "too_short",
+            "too_long",
+            "int_parsing",
+            "float_parsing",
+            "int_type",
+            "float_type",
+            "int_from_float",
+            "string_too_short",
+            "string_too_long",
+        )
+        and field in _RANGE_HINTS
+    ):
         return f"expected {_RANGE_HINTS[field]}, got {inp!r}"
     if typ == "extra_forbidden":
         return "unknown field (check the spelling; see `reportgen schema`)"
@@ -141,8 +163,7 @@ def parse_yaml(text: str, file: str = "<string>") -> tuple[dict[str, Any], Locat
     if not text.strip():
         raise ScenarioError(file, 1, 1, "", "empty scenario file, expected a YAML mapping (see `reportgen schema`)")
     if len(text) > MAX_FILE_BYTES:
-        raise ScenarioError(file, 1, 1, "", f"file too large: {len(text)} characters, a scenario file may hold at most "
-                                            f"{MAX_FILE_BYTES}")
+        raise ScenarioError(file, 1, 1, "", f"file too large: {len(text)} characters, a scenario file may hold at most {MAX_FILE_BYTES}")
     try:
         node = yaml.compose(text, Loader=yaml.SafeLoader)
     except RecursionError:

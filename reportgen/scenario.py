@@ -13,19 +13,20 @@ reading with positions and limits is :mod:`reportgen.located_yaml`.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import math
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any, Literal, Optional
+from typing import TYPE_CHECKING, Annotated, Any, Literal
 
 from pydantic import (
     BaseModel,
     BeforeValidator,
     ConfigDict,
+    Discriminator,
     Field,
+    Tag,
     ValidationError,
     WithJsonSchema,
-    Discriminator,
-    Tag,
     WrapValidator,
     model_validator,
 )
@@ -36,8 +37,22 @@ from reportgen.units import Kind
 
 SCHEMA_VERSION = 1
 
-__all__ = ["ScenarioError", "Scenario", "StrictModel", "load", "load_text", "json_schema", "Q", "SCHEMA_VERSION",
-           "MAX_FILE_BYTES", "MAX_NODES", "MAX_DEPTH", "parse_yaml", "validate"]
+__all__ = [
+    "ScenarioError",
+    "Scenario",
+    "StrictModel",
+    "load",
+    "load_text",
+    "json_schema",
+    "Q",
+    "SCHEMA_VERSION",
+    "MAX_FILE_BYTES",
+    "MAX_NODES",
+    "MAX_DEPTH",
+    "parse_yaml",
+    "validate",
+]
+
 
 class Q(BaseModel):
     """A physical quantity as given in the scenario and in SI."""
@@ -129,8 +144,6 @@ class StrictModel(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
-
-
 def _exactly_one(obj: BaseModel, names: tuple[str, ...], what: str) -> None:
     given = [n for n in names if getattr(obj, n) is not None]
     if len(given) != 1:
@@ -143,8 +156,8 @@ class DampingPoint(StrictModel):
     """One row of a frequency-dependent damping table (§4, eq. 4.2)."""
 
     frequency: Frequency
-    loss_factor: Optional[LossFactor] = None
-    damping_ratio: Optional[DampingRatio] = None
+    loss_factor: LossFactor | None = None
+    damping_ratio: DampingRatio | None = None
 
     @model_validator(mode="after")
     def _one(self):
@@ -159,16 +172,16 @@ class Damping(StrictModel):
     outside its range.
     """
 
-    loss_factor: Optional[LossFactor] = None
-    damping_ratio: Optional[DampingRatio] = None
-    table: Optional[list[DampingPoint]] = Field(default=None, min_length=2)
+    loss_factor: LossFactor | None = None
+    damping_ratio: DampingRatio | None = None
+    table: list[DampingPoint] | None = Field(default=None, min_length=2)
 
     @model_validator(mode="after")
     def _one(self):
         _exactly_one(self, ("loss_factor", "damping_ratio", "table"), "support damping")
         if self.table is not None:
             fs = [p.frequency.si for p in self.table]
-            if any(b <= a for a, b in zip(fs, fs[1:])):
+            if any(b <= a for a, b in itertools.pairwise(fs)):
                 raise ValueError("expected table frequencies in strictly increasing order")
             kinds = {p.loss_factor is None for p in self.table}
             if len(kinds) != 1:
@@ -232,7 +245,9 @@ class Support(StrictModel):
     stiffness_per_tie: Stiffness | None = Field(default=None, description="pad stiffness under one tie (floating ties)")
     resonance_frequency: Frequency | None = None
     static_deflection: Length | None = None
-    air_gap: Length | None = Field(default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)")
+    air_gap: Length | None = Field(
+        default=None, description="depth of the enclosed air layer under the slab; adds its stiffness gamma*p0/d (§2.2, §4)"
+    )
     damping: Damping
 
     @model_validator(mode="after")
@@ -369,14 +384,22 @@ class FloatingSlabTrack(StrictModel):
         if self.support.stiffness_per_length is not None and self.slab.width is None:
             raise ValueError("expected slab.width when the support stiffness is given per unit length")
         if self.rail is not None:
-            missing = [n for n, v in (("slab.width", self.slab.width),
-                                      ("slab.bending_stiffness or slab.youngs_modulus", self.slab.bending_stiffness_si),
-                                      ("slab.poisson_ratio", self.slab.poisson_ratio)) if v is None]
+            missing = [
+                n
+                for n, v in (
+                    ("slab.width", self.slab.width),
+                    ("slab.bending_stiffness or slab.youngs_modulus", self.slab.bending_stiffness_si),
+                    ("slab.poisson_ratio", self.slab.poisson_ratio),
+                )
+                if v is None
+            ]
             if missing:
                 raise ValueError(f"expected {', '.join(missing)} for the full floating-slab model (a rail is given)")
             if self.support.damping.table is not None:
-                raise ValueError("expected a constant support loss_factor or damping_ratio for the full floating-slab model "
-                                 "(a frequency-dependent damping table is supported by the SDOF model only)")
+                raise ValueError(
+                    "expected a constant support loss_factor or damping_ratio for the full floating-slab model "
+                    "(a frequency-dependent damping table is supported by the SDOF model only)"
+                )
             assert self.slab.width is not None  # in missing otherwise
             _check_rail_inside(self.rail, self.slab.width, "slab width")
         return self
@@ -422,8 +445,9 @@ def _untagged_track(v: Any, handler: Any) -> Any:
     """Validate one member of the track union; locations stay ``track.<field>`` (no union tag)."""
     if isinstance(v, dict) and _track_system(v) not in TRACK_SYSTEMS:
         expected = " or ".join(repr(k) for k in TRACK_SYSTEMS)
-        raise ValidationError.from_exception_data("Track", [{"type": "literal_error", "loc": ("system",),
-                                                             "input": v["system"], "ctx": {"expected": expected}}])
+        raise ValidationError.from_exception_data(
+            "Track", [{"type": "literal_error", "loc": ("system",), "input": v["system"], "ctx": {"expected": expected}}]
+        )
     try:
         return handler(v)
     except ValidationError as exc:
@@ -453,13 +477,13 @@ class Train(StrictModel):
     ``neighbouring_truck_distance`` (= car_length - truck_centres).
     """
 
-    axle_load: Optional[Force] = Field(default=None, description="fully loaded static axle load (both wheels)")
+    axle_load: Force | None = Field(default=None, description="fully loaded static axle load (both wheels)")
     axle_spacing: Length = Field(description="truck wheelbase, axle to axle within a truck")
-    truck_centres: Optional[Length] = None
-    neighbouring_truck_distance: Optional[Length] = None
+    truck_centres: Length | None = None
+    neighbouring_truck_distance: Length | None = None
     car_length: Length
     cars: int = Field(default=1, ge=1, le=20)
-    unsprung_mass_per_wheel: Optional[Mass] = None
+    unsprung_mass_per_wheel: Mass | None = None
     speeds: list[Speed] = Field(default_factory=list, max_length=10, description="passby speeds for passage frequencies")
 
     @model_validator(mode="after")
@@ -485,9 +509,9 @@ class Train(StrictModel):
 class Limits(StrictModel):
     """Design limits for the static checks (§4: 'within limits set by safety and ride comfort')."""
 
-    rail_deflection: Optional[Length] = None
-    rail_bending_stress: Optional[Modulus] = None
-    target_resonance: Optional[Frequency] = Field(default=None, description="report the mass per length that tunes the supports to it (§4)")
+    rail_deflection: Length | None = None
+    rail_bending_stress: Modulus | None = None
+    target_resonance: Frequency | None = Field(default=None, description="report the mass per length that tunes the supports to it (§4)")
 
 
 class FieldPassby(StrictModel):
@@ -499,16 +523,16 @@ class FieldData(StrictModel):
     """Values a field study reports (quoted, never invented); used by field-case reports."""
 
     source: str = Field(description="where the values are quoted from")
-    measured_resonance: Optional[Frequency] = None
-    predicted_resonance: Optional[Frequency] = None
-    measured_insertion_loss_at_resonance_db: Optional[Number] = None
-    stated_damping_ratio: Optional[DampingRatio] = Field(default=None, description="damping the source infers")
-    laboratory_damping_ratio: Optional[list[DampingRatio]] = Field(default=None, min_length=1, max_length=2)
-    pad_stiffness: Optional[Stiffness] = None
-    pad_stiffness_range: Optional[list[Stiffness]] = Field(default=None, min_length=2, max_length=2)
-    section_length: Optional[Length] = None
-    slab_length: Optional[Length] = None
-    train_length: Optional[Length] = None
+    measured_resonance: Frequency | None = None
+    predicted_resonance: Frequency | None = None
+    measured_insertion_loss_at_resonance_db: Number | None = None
+    stated_damping_ratio: DampingRatio | None = Field(default=None, description="damping the source infers")
+    laboratory_damping_ratio: list[DampingRatio] | None = Field(default=None, min_length=1, max_length=2)
+    pad_stiffness: Stiffness | None = None
+    pad_stiffness_range: list[Stiffness] | None = Field(default=None, min_length=2, max_length=2)
+    section_length: Length | None = None
+    slab_length: Length | None = None
+    train_length: Length | None = None
 
 
 class RoughnessRow(StrictModel):
@@ -520,7 +544,7 @@ class Roughness(StrictModel):
     """Combined wheel/rail roughness in one-third-octave wavelength bands (dB re 1 um)."""
 
     spectrum: Literal["iso3095_limit", "table"] = "iso3095_limit"
-    table: Optional[list[RoughnessRow]] = Field(default=None, min_length=2)
+    table: list[RoughnessRow] | None = Field(default=None, min_length=2)
     offset_db: Number = Field(default=0.0, description="added to every level (e.g. +10 for a corrugated rail)")
 
     @model_validator(mode="after")
@@ -535,7 +559,7 @@ class Excitation(StrictModel):
 
     speed: Speed
     roughness: Roughness = Field(default_factory=Roughness)
-    unsprung_mass_per_wheel: Optional[Mass] = Field(default=None, description="eq. 2.41; omitted: velocity source, eq. 2.42")
+    unsprung_mass_per_wheel: Mass | None = Field(default=None, description="eq. 2.41; omitted: velocity source, eq. 2.42")
 
 
 class FrequencyGrid(StrictModel):
@@ -567,7 +591,8 @@ class ReportOptions(StrictModel):
     damping_family: list[DampingRatio] = Field(
         default_factory=lambda: [0.01, 0.05, 0.1, 0.2, 0.3, 0.5],
         description="fractions of critical damping for the Fig. 1.2-style family of SDOF curves",
-        min_length=1, max_length=12,
+        min_length=1,
+        max_length=12,
     )
 
 
@@ -580,10 +605,10 @@ class Scenario(StrictModel):
     title: str = Field(min_length=1, max_length=200)
     description: str = ""
     track: Track
-    train: Optional[Train] = None
+    train: Train | None = None
     limits: Limits = Field(default_factory=Limits)
-    field: Optional[FieldData] = None
-    excitation: Optional[Excitation] = None
+    field: FieldData | None = None
+    excitation: Excitation | None = None
     frequency: FrequencyGrid = Field(default_factory=FrequencyGrid)
     report: ReportOptions = Field(default_factory=ReportOptions)
 
@@ -633,8 +658,9 @@ def load(path: str | Path) -> tuple[Any, str]:
     try:
         size = p.stat().st_size if p.is_file() else 0
         if size > MAX_FILE_BYTES:
-            raise ScenarioError(str(path), 1, 1, "", f"file too large: {size} bytes, a scenario file may hold at most "
-                                                     f"{MAX_FILE_BYTES} bytes")
+            raise ScenarioError(
+                str(path), 1, 1, "", f"file too large: {size} bytes, a scenario file may hold at most {MAX_FILE_BYTES} bytes"
+            )
         raw = p.read_bytes()
     except FileNotFoundError:
         raise ScenarioError(str(path), 0, 0, "", "file not found") from None

@@ -25,9 +25,9 @@ from __future__ import annotations
 
 import math
 import sys
-from typing import Any
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any
 
 # pint imports dask when it is installed (for dask arrays, which reportgen never gives it),
 # and dask imports Jinja2: hide dask while pint is imported, so loading a scenario stays light.
@@ -69,15 +69,11 @@ MASS_PER_AREA = Kind("mass per unit area", "kg/m^2", ("732 kg/m^2", "150 lb/ft^2
 DENSITY = Kind("density", "kg/m^3", ("2400 kg/m^3", "150 lb/ft^3"))
 FORCE = Kind("force", "N", ("65 kN", "14600 lbf"))
 STIFFNESS = Kind("stiffness", "N/m", ("2.1e6 N/m", "12000 lbf/in"))
-STIFFNESS_PER_LENGTH = Kind(
-    "stiffness per unit length", "N/m^2", ("2.0e7 N/m^2", "4.18e5 lbf/ft^2")
-)
+STIFFNESS_PER_LENGTH = Kind("stiffness per unit length", "N/m^2", ("2.0e7 N/m^2", "4.18e5 lbf/ft^2"))
 STIFFNESS_PER_AREA = Kind("stiffness per unit area", "N/m^3", ("2.9e6 N/m^3", "18400 lbf/ft^3"))
 MODULUS = Kind("modulus (pressure)", "Pa", ("24 GPa", "3.5e6 psi"))
 BENDING_STIFFNESS = Kind("beam bending stiffness EI", "N m^2", ("4.2e6 N*m^2", "1.02e7 lbf*ft^2"))
-PLATE_BENDING_STIFFNESS = Kind(
-    "plate bending stiffness per unit width D", "N m", ("1.87e8 N*m", "4.2e7 lbf*ft")
-)
+PLATE_BENDING_STIFFNESS = Kind("plate bending stiffness per unit width D", "N m", ("1.87e8 N*m", "4.2e7 lbf*ft"))
 SECOND_MOMENT = Kind("second moment of area", "m^4", ("2.04e-5 m^4", "49 in^4"))
 SECTION_MODULUS = Kind("section modulus", "m^3", ("3.0e-4 m^3", "18 in^3"))
 FREQUENCY = Kind("frequency", "Hz", ("16 Hz", "62.8 rad/s"), angular=True)
@@ -87,19 +83,45 @@ PER_LENGTH4 = Kind("inverse fourth power of length", "m^-4", ("4.76 m^-4", "0.04
 KINDS = {
     k.name: k
     for k in (
-        LENGTH, MASS, MASS_PER_LENGTH, MASS_PER_AREA, DENSITY, FORCE, STIFFNESS,
-        STIFFNESS_PER_LENGTH, STIFFNESS_PER_AREA, MODULUS, BENDING_STIFFNESS,
-        PLATE_BENDING_STIFFNESS, SECOND_MOMENT, SECTION_MODULUS, FREQUENCY, SPEED,
+        LENGTH,
+        MASS,
+        MASS_PER_LENGTH,
+        MASS_PER_AREA,
+        DENSITY,
+        FORCE,
+        STIFFNESS,
+        STIFFNESS_PER_LENGTH,
+        STIFFNESS_PER_AREA,
+        MODULUS,
+        BENDING_STIFFNESS,
+        PLATE_BENDING_STIFFNESS,
+        SECOND_MOMENT,
+        SECTION_MODULUS,
+        FREQUENCY,
+        SPEED,
         PER_LENGTH4,
     )
 }
 
 _SI_DIMENSION_UNITS = {
     # Kind.si_unit -> pint expression with the same dimensionality
-    "m": "m", "kg": "kg", "kg/m": "kg/m", "kg/m^2": "kg/m^2", "kg/m^3": "kg/m^3",
-    "N": "N", "N/m": "N/m", "N/m^2": "N/m^2", "N/m^3": "N/m^3", "Pa": "Pa",
-    "N m^2": "N*m^2", "N m": "N*m", "m^4": "m^4", "m^3": "m^3", "Hz": "1/s",
-    "m/s": "m/s", "m^-4": "1/m^4",
+    "m": "m",
+    "kg": "kg",
+    "kg/m": "kg/m",
+    "kg/m^2": "kg/m^2",
+    "kg/m^3": "kg/m^3",
+    "N": "N",
+    "N/m": "N/m",
+    "N/m^2": "N/m^2",
+    "N/m^3": "N/m^3",
+    "Pa": "Pa",
+    "N m^2": "N*m^2",
+    "N m": "N*m",
+    "m^4": "m^4",
+    "m^3": "m^3",
+    "Hz": "1/s",
+    "m/s": "m/s",
+    "m^-4": "1/m^4",
 }
 
 

@@ -2,8 +2,6 @@
 with the exact conversion factors, so that model tests do not depend on the
 scenario loader."""
 
-import math
-
 import pytest
 
 from reportgen.models.parameters import RailParameters, SlabParameters

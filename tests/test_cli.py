@@ -25,11 +25,14 @@ def test_validate_all_shipped_scenarios():
     assert p.stdout.count(": ok") == len(files)
 
 
-@pytest.mark.parametrize("content, needle", [
-    ("schema_version: 1\nname: x\ntitle: t\ntrack:\n  slab:\n    mass_per_length: \"34 lb\"\n", "34 lb"),
-    ("a: [\n", "YAML syntax error"),
-    ("", "empty"),
-])
+@pytest.mark.parametrize(
+    "content, needle",
+    [
+        ('schema_version: 1\nname: x\ntitle: t\ntrack:\n  slab:\n    mass_per_length: "34 lb"\n', "34 lb"),
+        ("a: [\n", "YAML syntax error"),
+        ("", "empty"),
+    ],
+)
 def test_bad_input_exit_2_one_line_no_output(tmp_path, content, needle):
     bad = tmp_path / "bad.yaml"
     bad.write_text(content)
@@ -85,15 +88,23 @@ def test_killed_run_leaves_no_half_report(tmp_path):
     before = _digest(out)
     # kill a second run at several moments; OUT must always be the complete previous report
     for delay in (0.3, 1.0, 1.8):
-        proc = subprocess.Popen([sys.executable, "-m", "reportgen", "report", str(SDOF), "-o", str(out)],
-                                cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "reportgen", "report", str(SDOF), "-o", str(out)],
+            cwd=ROOT,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         time.sleep(delay)
         proc.send_signal(signal.SIGKILL)
         proc.wait()
         assert _digest(out) == before or (proc.returncode == 0)
     # SIGTERM is turned into a clean stop that removes its temporary directory
-    proc = subprocess.Popen([sys.executable, "-m", "reportgen", "report", str(SDOF), "-o", str(tmp_path / "new")],
-                            cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "reportgen", "report", str(SDOF), "-o", str(tmp_path / "new")],
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
     time.sleep(1.0)
     proc.send_signal(signal.SIGTERM)
     proc.wait()
@@ -159,18 +170,32 @@ def test_schema_results_command():
 
 
 # modules that loading or validating a scenario must not import: plotting, templating, PDF, the physics core
-HEAVY = ("matplotlib", "weasyprint", "jinja2", "dask", "scipy.linalg", "scipy.integrate", "scipy.optimize",
-         "scipy.stats", "reportgen.compute", "reportgen.analysis.slab", "reportgen.models.slab_exact",
-         "reportgen.report.render", "reportgen.report.figures")
+HEAVY = (
+    "matplotlib",
+    "weasyprint",
+    "jinja2",
+    "dask",
+    "scipy.linalg",
+    "scipy.integrate",
+    "scipy.optimize",
+    "scipy.stats",
+    "reportgen.compute",
+    "reportgen.analysis.slab",
+    "reportgen.models.slab_exact",
+    "reportgen.report.render",
+    "reportgen.report.figures",
+)
 
 
 def test_validate_and_loading_import_nothing_heavy():
     files = [str(p) for p in sorted((ROOT / "scenarios").glob("*.yaml"))]
-    code = ("import sys, json\nfrom reportgen.cli import main\n"
-            f"status = main(['validate', *{files!r}])\n"
-            "from reportgen import scenario\n"
-            f"scenario.load({files[0]!r})\n"
-            "print(json.dumps([status, sorted(sys.modules)]))\n")
+    code = (
+        "import sys, json\nfrom reportgen.cli import main\n"
+        f"status = main(['validate', *{files!r}])\n"
+        "from reportgen import scenario\n"
+        f"scenario.load({files[0]!r})\n"
+        "print(json.dumps([status, sorted(sys.modules)]))\n"
+    )
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert p.returncode == 0, p.stderr
     status, modules = json.loads(p.stdout.strip().splitlines()[-1])

@@ -35,8 +35,10 @@ def rendered(tmp_path_factory):
     """Render the shipped comparison twice, in two processes running side by side."""
     base = tmp_path_factory.mktemp("cmp")
     outs = [base / "a", base / "b"]
-    procs = [subprocess.Popen(_cmd("report", str(COMPARISON), "-o", str(o)), cwd=ROOT,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True) for o in outs]
+    procs = [
+        subprocess.Popen(_cmd("report", str(COMPARISON), "-o", str(o)), cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        for o in outs
+    ]
     for p in procs:
         _, err = p.communicate(timeout=600)
         assert p.returncode == 0, err
@@ -89,8 +91,10 @@ def test_design_results_equal_reportgen_compute(out, tmp_path):
         assert want["scenario"]["sha256"] == hashlib.sha256(variant.read_bytes()).hexdigest()
         want["scenario"]["sha256"] = hashlib.sha256(p.read_bytes()).hexdigest()
         assert written == json.dumps(want, indent=1, ensure_ascii=False, allow_nan=False) + "\n"
-        assert json.loads(written)["models"] == next(d for d in json.loads((out / "results.json").read_text())["designs"]
-                                                      if d["name"] == n)["models"]
+        assert (
+            json.loads(written)["models"]
+            == next(d for d in json.loads((out / "results.json").read_text())["designs"] if d["name"] == n)["models"]
+        )
 
 
 def test_byte_identical_rerun(rendered):
@@ -168,7 +172,12 @@ def test_insertion_loss_tables(results):
     for row in il["re_reference"]:
         d = by_name[row["name"]]
         if row["exact_db"] is not None:
-            want = [a - b for a, b in zip(ref["summary"]["integrated_force_exact_octave_db"], d["summary"]["integrated_force_exact_octave_db"], strict=False)]
+            want = [
+                a - b
+                for a, b in zip(
+                    ref["summary"]["integrated_force_exact_octave_db"], d["summary"]["integrated_force_exact_octave_db"], strict=False
+                )
+            ]
             assert row["exact_db"] == pytest.approx(want, abs=1e-12)
             assert row["exact_10_175_db"] == pytest.approx(ref["metrics"]["pi_f_10_175_db"] - d["metrics"]["pi_f_10_175_db"], abs=1e-12)
         # same mass, support stiffness and damping: the SDOF model sees no difference at all
@@ -233,7 +242,7 @@ frequency:
 def _write_case(tmp: Path, designs: list[str], extra: str = "") -> Path:
     entries = "".join(f"  - {d}\n" for d in designs)
     p = tmp / "cmp.yaml"
-    p.write_text(f"schema_version: 1\nkind: comparison\nname: t\ntitle: \"test\"\ndesigns:\n{entries}{extra}", encoding="utf-8")
+    p.write_text(f'schema_version: 1\nkind: comparison\nname: t\ntitle: "test"\ndesigns:\n{entries}{extra}', encoding="utf-8")
     return p
 
 
@@ -314,7 +323,7 @@ def test_sdof_difference_matches_eq_2_47(tmp_path):
 
     _design(tmp_path, "a.yaml", "a", f0="10 Hz", eta=0.1)
     _design(tmp_path, "b.yaml", "b", f0="16 Hz", eta=0.25, mass="500 kg/m^2")
-    cmp = _write_case(tmp_path, ["a.yaml", "b.yaml"], "reference: a\nfrequency:\n  min: \"2 Hz\"\n  max: \"300 Hz\"\n  points: 120\n")
+    cmp = _write_case(tmp_path, ["a.yaml", "b.yaml"], 'reference: a\nfrequency:\n  min: "2 Hz"\n  max: "300 Hz"\n  points: 120\n')
     model, text = load(cmp)
     r = compute(model, text).to_data()
     assert [d["spectra"]["frequency_hz"][0] for d in r["designs"]] == [2.0, 2.0]
@@ -326,8 +335,12 @@ def test_sdof_difference_matches_eq_2_47(tmp_path):
     want = 10 * np.log10(_t2_eq_2_47(f, 10.0, 0.1) / _t2_eq_2_47(f, 16.0, 0.25))  # = 20 log10(T_A/T_B)
     assert np.allclose(row["sdof_db"], want, atol=1e-9)
     # octave bands: ratio of the band energy averages of T_F^2 (dense trapezoid here)
-    edges = {16.0: (11.220184543019633, 22.387211385683393), 31.5: (22.387211385683393, 44.66835921509632),
-             63.0: (44.66835921509631, 89.12509381337456), 125.0: (89.12509381337458, 177.82794100389233)}
+    edges = {
+        16.0: (11.220184543019633, 22.387211385683393),
+        31.5: (22.387211385683393, 44.66835921509632),
+        63.0: (44.66835921509631, 89.12509381337456),
+        125.0: (89.12509381337458, 177.82794100389233),
+    }
     band_row = il["re_reference"][0]
     for j, b in enumerate(il["bands_nominal_hz"]):
         lo, hi = edges[b]

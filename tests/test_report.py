@@ -15,8 +15,9 @@ SDOF = ROOT / "scenarios" / "manning1975_sdof.yaml"
 
 
 def _render(scenario: Path, out: Path, env=None):
-    p = subprocess.run([sys.executable, "-m", "reportgen", "report", str(scenario), "-o", str(out)],
-                       cwd=ROOT, capture_output=True, text=True, env=env)
+    p = subprocess.run(
+        [sys.executable, "-m", "reportgen", "report", str(scenario), "-o", str(out)], cwd=ROOT, capture_output=True, text=True, env=env
+    )
     assert p.returncode == 0, p.stderr
     return out
 
@@ -32,18 +33,26 @@ def sdof_report(tmp_path_factory):
 
 def test_outputs_present(sdof_report):
     names = set(_digest(sdof_report))
-    assert {"report.html", "report.pdf", "results.json", "scenario.yaml",
-            "figures/sdof-family.svg", "figures/sdof-spectrum.svg",
-            "data/sdof-family.csv", "data/sdof-spectrum.csv"} <= names
+    assert {
+        "report.html",
+        "report.pdf",
+        "results.json",
+        "scenario.yaml",
+        "figures/sdof-family.svg",
+        "figures/sdof-spectrum.svg",
+        "data/sdof-family.csv",
+        "data/sdof-spectrum.csv",
+    } <= names
     assert (sdof_report / "scenario.yaml").read_bytes() == SDOF.read_bytes()
 
 
 def test_html_self_contained(sdof_report):
     html = (sdof_report / "report.html").read_text()
     assert html.count("<svg") == 2
-    assert "<link" not in html and "src=\"http" not in html and "<script" not in html
+    assert "<link" not in html and 'src="http' not in html and "<script" not in html
     # ids unique across the inlined figures
     import re
+
     ids = re.findall(r'\bid="([^"]+)"', html)
     assert len(ids) == len(set(ids))
 
@@ -89,8 +98,9 @@ def test_snapshot_spectra(sdof_report, num_regression):
     s = r["spectra"]
     # dB values to 1e-9 dB absolute: far below anything a report prints (0.1 dB), far above
     # the last-bit differences of libm implementations.
-    num_regression.check({k: s[k] for k in ("frequency_hz", "sdof_transmissibility_db", "sdof_asymptote_db")},
-                         default_tolerance=dict(atol=1e-9, rtol=1e-12))
+    num_regression.check(
+        {k: s[k] for k in ("frequency_hz", "sdof_transmissibility_db", "sdof_asymptote_db")}, default_tolerance=dict(atol=1e-9, rtol=1e-12)
+    )
 
 
 def test_snapshot_html(sdof_report, file_regression):

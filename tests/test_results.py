@@ -40,8 +40,7 @@ def test_absent_keys_stay_absent_and_null_stays_null():
 
 def test_bad_values_are_rejected():
     good = {"id": "x", "title": "t", "value": 1.0, "unit": "", "limit": "", "passed": True, "reason": ""}
-    for bad in ({"value": math.nan}, {"value": math.inf}, {"value": True}, {"value": "1"}, {"passed": 1},
-                {"title": 3}, {"unknown_key": 1}):
+    for bad in ({"value": math.nan}, {"value": math.inf}, {"value": True}, {"value": "1"}, {"passed": 1}, {"title": 3}, {"unknown_key": 1}):
         with pytest.raises(ValidationError):
             Check.model_validate({**good, **bad})
     with pytest.raises(ValidationError):
@@ -51,23 +50,31 @@ def test_bad_values_are_rejected():
 def _minimal_design() -> dict:
     metrics = {k: None for k in DesignResults.model_fields["metrics"].annotation.model_fields}
     metrics.update(resonance_hz=10.0, checks_passed=0, checks_total=0, all_checks_passed=1, failed_checks=[])
-    derived = {k: 1.0 for k, f in DesignResults.model_fields["derived"].annotation.model_fields.items()
-               if f.is_required()}
+    derived = {k: 1.0 for k, f in DesignResults.model_fields["derived"].annotation.model_fields.items() if f.is_required()}
     derived["support_damping_model"] = "solid"
-    spectra = {k: [1.0] for k, f in DesignResults.model_fields["spectra"].annotation.model_fields.items()
-               if f.is_required()}
-    return {"schema_version": 1, "scenario": {"name": "n", "title": "t", "sha256": "0" * 64},
-            "software": {"version": "0", "versions": {}}, "models": ["sdof"], "inputs": [], "derived": derived,
-            "spectra": spectra, "sdof": {"asymptote_equation": "2.50", "summary": [], "family": {}},
-            "bands": {"third_octave": {}, "octave": {}}, "checks": [], "metrics": metrics}
+    spectra = {k: [1.0] for k, f in DesignResults.model_fields["spectra"].annotation.model_fields.items() if f.is_required()}
+    return {
+        "schema_version": 1,
+        "scenario": {"name": "n", "title": "t", "sha256": "0" * 64},
+        "software": {"version": "0", "versions": {}},
+        "models": ["sdof"],
+        "inputs": [],
+        "derived": derived,
+        "spectra": spectra,
+        "sdof": {"asymptote_equation": "2.50", "summary": [], "family": {}},
+        "bands": {"third_octave": {}, "octave": {}},
+        "checks": [],
+        "metrics": metrics,
+    }
 
 
 # --------------------------------------------------------------------------- docs/results.md
 
 
 def test_results_doc_is_generated_from_the_models():
-    assert doc.DOC.read_text(encoding="utf-8") == doc.render(), \
+    assert doc.DOC.read_text(encoding="utf-8") == doc.render(), (
         "docs/results.md is stale: run `.venv/bin/python -m reportgen.results.doc --write`"
+    )
 
 
 def test_every_key_is_documented():
@@ -127,8 +134,8 @@ def test_shipped_sweeps_validate(name, tmp_path):
     again = validate_results(data)
     assert isinstance(again, SweepResults) and again.to_json() == results.to_json()
     shipped_sections = {"grid", "montecarlo", "optimisation", "sensitivity"} & set(
-        k for k in ("grid", "montecarlo", "optimisation") if re.search(rf"^  {k.replace('optimisation', 'optimise')}:",
-                                                                         src, re.M))
+        k for k in ("grid", "montecarlo", "optimisation") if re.search(rf"^  {k.replace('optimisation', 'optimise')}:", src, re.M)
+    )
     assert shipped_sections <= set(data), "every section the shipped sweep asks for is computed and validated"
     # every design of the reduced sweep computed (an invalid results model would show here as an error)
     assert data["base"]["result"]["error"] is None and data["base"]["result"]["metrics"]["resonance_hz"] > 0

@@ -43,8 +43,12 @@ def test_good_loads_and_converts():
     ],
 )
 def test_units_customary_and_si(text, expected):
-    kind = {"34 lb/ft": units.MASS_PER_LENGTH, "2.9e6 N/m^3": units.STIFFNESS_PER_AREA,
-            "3.5e6 psi": units.MODULUS, "1.02e7 lbf*ft^2": units.BENDING_STIFFNESS}[text]
+    kind = {
+        "34 lb/ft": units.MASS_PER_LENGTH,
+        "2.9e6 N/m^3": units.STIFFNESS_PER_AREA,
+        "3.5e6 psi": units.MODULUS,
+        "1.02e7 lbf*ft^2": units.BENDING_STIFFNESS,
+    }[text]
     assert math.isclose(units.parse(text, kind), expected, rel_tol=1e-12)
 
 
@@ -69,13 +73,34 @@ BAD = [
     ("unparseable unit", _with('"10 ft"', '"10 fleet"'), 7, 12, "track.slab.width", "cannot read it"),
     ("no unit", _with('"10 ft"', "10"), 7, 12, "track.slab.width", "write the unit"),
     ("negative mass", _with('"150 lb/ft^2"', '"-150 lb/ft^2"'), 6, 20, "track.slab.mass_per_area", "positive"),
-    ("zero stiffness", _with('resonance_frequency: "62.8 rad/s"', 'stiffness_per_area: "0 N/m^3"'), 9, 25, "track.support.stiffness_per_area", "positive"),
+    (
+        "zero stiffness",
+        _with('resonance_frequency: "62.8 rad/s"', 'stiffness_per_area: "0 N/m^3"'),
+        9,
+        25,
+        "track.support.stiffness_per_area",
+        "positive",
+    ),
     ("nan", _with('"10 ft"', '"nan ft"'), 7, 12, "track.slab.width", "finite"),
     ("inf", _with('"10 ft"', '"inf ft"'), 7, 12, "track.slab.width", "finite"),
     ("nan number", _with("loss_factor: 0.1", "loss_factor: .nan"), 11, 20, "track.support.damping.loss_factor", "finite"),
     ("damping out of range", _with("loss_factor: 0.1", "loss_factor: 2.5"), 11, 20, "track.support.damping.loss_factor", "0 < eta <= 2"),
-    ("damping ratio out of range", _with("loss_factor: 0.1", "damping_ratio: 1.2"), 11, 22, "track.support.damping.damping_ratio", "0 < zeta < 1"),
-    ("two stiffness descriptions", _with('resonance_frequency: "62.8 rad/s"', 'resonance_frequency: "10 Hz"\n    static_deflection: "2 mm"'), 9, 5, "track.support", "exactly one of"),
+    (
+        "damping ratio out of range",
+        _with("loss_factor: 0.1", "damping_ratio: 1.2"),
+        11,
+        22,
+        "track.support.damping.damping_ratio",
+        "0 < zeta < 1",
+    ),
+    (
+        "two stiffness descriptions",
+        _with('resonance_frequency: "62.8 rad/s"', 'resonance_frequency: "10 Hz"\n    static_deflection: "2 mm"'),
+        9,
+        5,
+        "track.support",
+        "exactly one of",
+    ),
     ("duplicate key", _with("    width:", '    width: "3 m"\n    width:'), 8, 5, "track.slab.width", "duplicate key"),
     ("wrong schema version", _with("schema_version: 1", "schema_version: 7"), 1, 17, "schema_version", "expected 1"),
     ("top level list", "- 1\n- 2\n", 1, 1, "", "mapping"),
@@ -115,11 +140,38 @@ def test_json_schema_is_complete():
 
 # --------------------------------------------------------------------------- fuzzing
 
-yaml_scalars = st.one_of(st.none(), st.booleans(), st.integers(), st.floats(allow_nan=True, allow_infinity=True),
-                         st.text(max_size=20), st.sampled_from(["1 Hz", "-3 kg/m", "nan ft", "10 ft", "1e400 m", "150 lb/ft^2"]))
-keys = st.sampled_from(["schema_version", "name", "title", "track", "slab", "support", "rail", "damping", "loss_factor",
-                        "mass_per_area", "width", "resonance_frequency", "frequency", "min", "max", "points", "x"])
-trees = st.recursive(yaml_scalars, lambda kids: st.one_of(st.lists(kids, max_size=4), st.dictionaries(keys, kids, max_size=5)), max_leaves=25)
+yaml_scalars = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.text(max_size=20),
+    st.sampled_from(["1 Hz", "-3 kg/m", "nan ft", "10 ft", "1e400 m", "150 lb/ft^2"]),
+)
+keys = st.sampled_from(
+    [
+        "schema_version",
+        "name",
+        "title",
+        "track",
+        "slab",
+        "support",
+        "rail",
+        "damping",
+        "loss_factor",
+        "mass_per_area",
+        "width",
+        "resonance_frequency",
+        "frequency",
+        "min",
+        "max",
+        "points",
+        "x",
+    ]
+)
+trees = st.recursive(
+    yaml_scalars, lambda kids: st.one_of(st.lists(kids, max_size=4), st.dictionaries(keys, kids, max_size=5)), max_leaves=25
+)
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -169,7 +221,7 @@ def test_billion_laughs_fails_fast_with_a_location():
 
 
 def test_node_count_cap_without_aliases():
-    rows = "".join(f"  - {{frequency: \"{i + 1} Hz\", loss_factor: 0.1}}\n" for i in range(scn.MAX_NODES // 3 + 10))
+    rows = "".join(f'  - {{frequency: "{i + 1} Hz", loss_factor: 0.1}}\n' for i in range(scn.MAX_NODES // 3 + 10))
     with pytest.raises(scn.ScenarioError, match="too large") as exc:
         scn.load_text(GOOD + "table:\n" + rows, "big.yaml")
     assert exc.value.line > 10

@@ -81,8 +81,7 @@ def test_grid_expansion_and_units():
     assert f_axis["values"][1] == pytest.approx(np.sqrt(f_axis["values"][0] * 20.0), rel=1e-12)  # log spacing
     assert eta_axis["values"] == [0.05, 0.25]
     pts = engine.grid_points(plan.axes)
-    assert len(pts) == 6 and pts[0] == {"track.support.resonance_frequency": f_axis["values"][0],
-                                         "track.support.damping.loss_factor": 0.05}
+    assert len(pts) == 6 and pts[0] == {"track.support.resonance_frequency": f_axis["values"][0], "track.support.damping.loss_factor": 0.05}
     assert pts[1]["track.support.damping.loss_factor"] == 0.25  # last axis fastest
     data = plan.variant(pts[5])
     assert data["track"]["support"]["resonance_frequency"] == "20.0 Hz"
@@ -210,9 +209,14 @@ def test_interrupt_leaves_no_output(tmp_path, sig):
     env = dict(os.environ, REPORTGEN_WORKERS="2")
     # SIGINT back to its default in the child: a shell that runs the suite in the background
     # starts it with SIGINT ignored, and Python then keeps it ignored.
-    p = subprocess.Popen([sys.executable, "-m", "reportgen", "report", str(f), "-o", str(out)],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=tmp_path,
-                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    p = subprocess.Popen(
+        [sys.executable, "-m", "reportgen", "report", str(f), "-o", str(out)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        env=env,
+        cwd=tmp_path,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     # Signal only once the sweep runs (its progress line is on stderr), not while the
     # interpreter is still importing on a loaded machine.
     seen = b""
@@ -255,10 +259,10 @@ def test_sweep_report_byte_identical_across_processes_and_workers(tmp_path):
     for workers in ("1", "2"):
         out = tmp_path / f"out{workers}"
         env = dict(os.environ, REPORTGEN_WORKERS=workers)
-        p = subprocess.run([sys.executable, "-m", "reportgen", "report", str(f), "-o", str(out)],
-                           cwd=ROOT, capture_output=True, text=True, env=env)
+        p = subprocess.run(
+            [sys.executable, "-m", "reportgen", "report", str(f), "-o", str(out)], cwd=ROOT, capture_output=True, text=True, env=env
+        )
         assert p.returncode == 0, p.stderr
-        digests.append({str(q.relative_to(out)): hashlib.sha256(q.read_bytes()).hexdigest()
-                        for q in sorted(out.rglob("*")) if q.is_file()})
+        digests.append({str(q.relative_to(out)): hashlib.sha256(q.read_bytes()).hexdigest() for q in sorted(out.rglob("*")) if q.is_file()})
     assert digests[0] == digests[1]
     assert "report.pdf" in digests[0]

@@ -41,13 +41,15 @@ RULES = {
     "order comparison": re.compile(r"<=|>=|<|>"),
     "computing filter, test or method": re.compile(
         r"\|\s*(selectattr|rejectattr|select|reject|sum|min|max|round|abs|int|float|default|first|last|list|sort|"
-        r"unique|batch|slice|dictsort|groupby|length)\b|\brange\(|\.index\(|\.startswith\(|\.values\(|\[[^\]]*:[^\]]*\]"),
+        r"unique|batch|slice|dictsort|groupby|length)\b|\brange\(|\.index\(|\.startswith\(|\.values\(|\[[^\]]*:[^\]]*\]"
+    ),
     "scenario model": re.compile(r"\bsc\b"),
     "figure by id": re.compile(r"(?<!v\.)\bfigures\b"),
 }
 
 #: The one arithmetic allowed: the table-number counter of macros.html.j2 (numbering, like loop.index).
 TABLE_COUNTER = "set ns.table = ns.table + 1"
+
 
 def violations(text: str) -> list[tuple[str, str]]:
     """(rule, tag) for every tag of a template's text that breaks the rule."""
@@ -110,6 +112,7 @@ def rendered():
         def get_template(name, *ga, **gk):
             loaded.add(str(name))
             return get(name, *ga, **gk)
+
         env.get_template = get_template  # type: ignore[method-assign]
         return env
 
@@ -131,8 +134,7 @@ def rendered():
 def test_every_design_template_renders_from_a_view(rendered):
     html, loaded, _ = rendered
     # extends, include and import load through the environment's get_template too
-    design = {n for n in _templates() if n.startswith("sections/")} | {"report.html.j2", "base.html.j2",
-                                                                       "macros.html.j2"}
+    design = {n for n in _templates() if n.startswith("sections/")} | {"report.html.j2", "base.html.j2", "macros.html.j2"}
     assert design <= loaded, sorted(design - loaded)
     for name, text in html.items():
         assert text.startswith("<!DOCTYPE html>") and text.endswith("</html>\n"), name
@@ -144,8 +146,13 @@ def test_view_values_from_independent_numbers(rendered):
     # Appendix A: kappa1 of the 1975 example; 1 ft = 0.3048 m exactly, so m⁻⁴ × 0.3048⁴ = ft⁻⁴.
     from reportgen.report import view
 
-    d = {"kappa1_per_m4": 1.0 / 0.3048**4, "kappa2_per_m4": 0.0, "cross_mode_cutoffs_hz": [1.0, 2.0, 3.0],
-         "cross_mode_cutoffs_1975_hz": [1.5, 3.5], "psi_y0_at_kx0": [1, 1]}
+    d = {
+        "kappa1_per_m4": 1.0 / 0.3048**4,
+        "kappa2_per_m4": 0.0,
+        "cross_mode_cutoffs_hz": [1.0, 2.0, 3.0],
+        "cross_mode_cutoffs_1975_hz": [1.5, 3.5],
+        "psi_y0_at_kx0": [1, 1],
+    }
     rows = view._cross_mode_rows(d)
     # exact mode 1 <-> 1975 n=1; mode 2 (rocking) has none; mode 3 <-> n=2 (hand count of eq. 2.6's modes)
     assert [(x["mode"], x["n"], x["formula_hz"]) for x in rows] == [(1, 1, 1.5), (2, None, None), (3, 2, 3.5)]
@@ -185,8 +192,7 @@ def test_a_figure_is_drawn_only_when_the_keys_it_declares_are_present(rendered):
     _, _, data = rendered
     checked = 0
     for name, (results, figs) in data.items():
-        models = set(results["models"]) | ({"any_track"} if {"floating_slab", "floating_ties"} & set(results["models"])
-                                           else set())
+        models = set(results["models"]) | ({"any_track"} if {"floating_slab", "floating_ties"} & set(results["models"]) else set())
         for spec in figmod.REGISTRY:
             if spec.model in models:
                 missing = [p for p in spec.needs if not _has(results, p)]

@@ -33,11 +33,24 @@ def ties():
 
 def test_results_contract_keys(case1):
     d, s = case1["derived"], case1["spectra"]
-    for k in ("rail_resonance_hz", "kappa1_per_m4", "kappa2_per_m4", "beta", "cross_mode_cutoffs_hz",
-              "coincidence_hz", "coincidence_hz_1975", "slab_resonance_hz"):
+    for k in (
+        "rail_resonance_hz",
+        "kappa1_per_m4",
+        "kappa2_per_m4",
+        "beta",
+        "cross_mode_cutoffs_hz",
+        "coincidence_hz",
+        "coincidence_hz_1975",
+        "slab_resonance_hz",
+    ):
         assert k in d, k
-    for k in ("integrated_force_exact_db", "integrated_force_light_damping_1975_db",
-              "integrated_force_nonresonant_1975_db", "rail_receptance_m_per_n", "sdof_transmissibility_db"):
+    for k in (
+        "integrated_force_exact_db",
+        "integrated_force_light_damping_1975_db",
+        "integrated_force_nonresonant_1975_db",
+        "rail_receptance_m_per_n",
+        "sdof_transmissibility_db",
+    ):
         assert len(s[k]) == len(s["frequency_hz"]), k
     assert case1["models"] == ["sdof", "floating_slab"]
 

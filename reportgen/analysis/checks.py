@@ -53,8 +53,15 @@ class CheckResult:
 
     def as_dict(self) -> dict[str, Any]:
         """The results-dictionary entry."""
-        return {"id": self.id, "title": self.title, "value": self.value, "unit": self.unit, "limit": self.limit,
-                "passed": self.passed, "reason": self.reason}
+        return {
+            "id": self.id,
+            "title": self.title,
+            "value": self.value,
+            "unit": self.unit,
+            "limit": self.limit,
+            "passed": self.passed,
+            "reason": self.reason,
+        }
 
 
 def resonance_range(f0: float, band: tuple[float, float] = RESONANCE_RANGE_HZ) -> CheckResult:
@@ -72,12 +79,24 @@ def resonance_range(f0: float, band: tuple[float, float] = RESONANCE_RANGE_HZ) -
     ok = lo <= f0 <= hi
     edge = lo if (f0 < lo or (ok and f0 - lo < hi - f0)) else hi
     return CheckResult(
-        "resonance_range", "Slab resonance within 8-25 Hz (§4)", f0, "Hz", f"{lo:g}-{hi:g} Hz", bool(ok),
-        (f"{f0:.2f} Hz lies within {lo:g}-{hi:g} Hz" if ok else
-         f"{f0:.2f} Hz is {'below' if f0 < lo else 'above'} the recommended {lo:g}-{hi:g} Hz: "
-         + ("risk of amplifying the static-load passage vibration (§4)" if f0 < lo
-            else "risk of amplification in the 31.5 Hz octave band (§4)")),
-        float(edge))
+        "resonance_range",
+        "Slab resonance within 8-25 Hz (§4)",
+        f0,
+        "Hz",
+        f"{lo:g}-{hi:g} Hz",
+        bool(ok),
+        (
+            f"{f0:.2f} Hz lies within {lo:g}-{hi:g} Hz"
+            if ok
+            else f"{f0:.2f} Hz is {'below' if f0 < lo else 'above'} the recommended {lo:g}-{hi:g} Hz: "
+            + (
+                "risk of amplifying the static-load passage vibration (§4)"
+                if f0 < lo
+                else "risk of amplification in the 31.5 Hz octave band (§4)"
+            )
+        ),
+        float(edge),
+    )
 
 
 def _at_most(name: str, value: float, limit: float, unit: str) -> tuple[bool, str]:
@@ -95,9 +114,16 @@ def rail_deflection(deflection_m: float, limit_m: float, limit_given: str) -> Ch
     'rail_deflection = 0.004 m <= limit 0.005 m'
     """
     passed, reason = _at_most("rail_deflection", float(deflection_m), float(limit_m), "m")
-    return CheckResult("rail_deflection", "Rail deflection under the train within the limit (§4)",
-                       deflection_m * 1e3, "mm", f"≤ {limit_m * 1e3:.3g} mm ({limit_given})", passed, reason,
-                       limit_m * 1e3)
+    return CheckResult(
+        "rail_deflection",
+        "Rail deflection under the train within the limit (§4)",
+        deflection_m * 1e3,
+        "mm",
+        f"≤ {limit_m * 1e3:.3g} mm ({limit_given})",
+        passed,
+        reason,
+        limit_m * 1e3,
+    )
 
 
 def rail_stress(stress_pa: float, allowable_pa: float, allowable_given: str) -> CheckResult:
@@ -109,24 +135,40 @@ def rail_stress(stress_pa: float, allowable_pa: float, allowable_given: str) -> 
     False
     """
     passed, reason = _at_most("rail_bending_stress", abs(float(stress_pa)), float(allowable_pa), "Pa")
-    return CheckResult("rail_stress", "Rail bending stress under the train within the allowable",
-                       stress_pa / 1e6, "MPa", f"≤ {allowable_pa / 1e6:.4g} MPa ({allowable_given})", passed, reason,
-                       allowable_pa / 1e6)
+    return CheckResult(
+        "rail_stress",
+        "Rail bending stress under the train within the allowable",
+        stress_pa / 1e6,
+        "MPa",
+        f"≤ {allowable_pa / 1e6:.4g} MPa ({allowable_given})",
+        passed,
+        reason,
+        allowable_pa / 1e6,
+    )
 
 
 def coincidence(f_min: float, f_max: float, in_range: Sequence[float], rocking: Sequence[float] | np.ndarray) -> CheckResult:
     """No rail/first-slab-mode coincidence (eq. C.16) inside [f_min, f_max] Hz (§1.4, §2.6.1)."""
     return CheckResult(
-        "coincidence", "No rail/slab coincidence in the frequency range (§1.4, §2.6.1)",
-        (float(in_range[0]) if in_range else None), "Hz", f"none in {f_min:g}-{f_max:g} Hz", not in_range,
-        (f"coincidence of the rail and the first slab mode at {', '.join(f'{c:.1f}' for c in in_range)} Hz "
-         "lies inside the frequency range: the slab performance deteriorates there" if in_range else
-         "the rail and first-slab-mode dispersion curves do not cross in the frequency range"
-         + (f" (the rocking mode, omitted by the 1975 model, crosses at {rocking[0]:.1f} Hz)" if len(rocking) else "")))
+        "coincidence",
+        "No rail/slab coincidence in the frequency range (§1.4, §2.6.1)",
+        (float(in_range[0]) if in_range else None),
+        "Hz",
+        f"none in {f_min:g}-{f_max:g} Hz",
+        not in_range,
+        (
+            f"coincidence of the rail and the first slab mode at {', '.join(f'{c:.1f}' for c in in_range)} Hz "
+            "lies inside the frequency range: the slab performance deteriorates there"
+            if in_range
+            else "the rail and first-slab-mode dispersion curves do not cross in the frequency range"
+            + (f" (the rocking mode, omitted by the 1975 model, crosses at {rocking[0]:.1f} Hz)" if len(rocking) else "")
+        ),
+    )
 
 
-def passage_near_resonance(distance_octaves: float, flagged: Sequence[tuple[str, str]], resonance_hz: float,
-                           near_octaves: float, label: str) -> CheckResult:
+def passage_near_resonance(
+    distance_octaves: float, flagged: Sequence[tuple[str, str]], resonance_hz: float, near_octaves: float, label: str
+) -> CheckResult:
     """Static-load passage frequencies farther than ``near_octaves`` from the resonance (§3.7, §4).
 
     ``distance_octaves`` is the smallest distance of any passage frequency; ``flagged``
@@ -134,8 +176,16 @@ def passage_near_resonance(distance_octaves: float, flagged: Sequence[tuple[str,
     """
     ok = not flagged
     return CheckResult(
-        "passage_near_resonance", "Static-load passage frequencies clear of the resonance (§3.7, §4)",
-        float(distance_octaves), "octaves", f"> {near_octaves:.2f} octave from {resonance_hz:.3g} Hz", ok,
-        ("no car, truck-pair or axle passage frequency within 1/3 octave of the " + label if ok else
-         "; ".join(f"{k.replace('_', '-')} passage at {s} lies within 1/3 octave of the {label}" for s, k in flagged)),
-        near_octaves)
+        "passage_near_resonance",
+        "Static-load passage frequencies clear of the resonance (§3.7, §4)",
+        float(distance_octaves),
+        "octaves",
+        f"> {near_octaves:.2f} octave from {resonance_hz:.3g} Hz",
+        ok,
+        (
+            "no car, truck-pair or axle passage frequency within 1/3 octave of the " + label
+            if ok
+            else "; ".join(f"{k.replace('_', '-')} passage at {s} lies within 1/3 octave of the {label}" for s, k in flagged)
+        ),
+        near_octaves,
+    )

@@ -56,5 +56,3 @@ def sdof_transmissibility(kind: str, f, f0, damping):
 
 def as_list(a) -> list[float]:
     return [float(x) for x in np.asarray(a, dtype=float).ravel()]
-
-

@@ -33,8 +33,9 @@ def roughness_table(block: Excitation) -> tuple[np.ndarray, np.ndarray, str]:
     return wl, lv + r.offset_db, src
 
 
-def compute_excitation(block: Excitation, f: np.ndarray, rail_impedance: np.ndarray, pi_f_over_sq: np.ndarray,
-                       pi_f1_over_sq: np.ndarray, sdof_t: np.ndarray) -> dict[str, Any]:
+def compute_excitation(
+    block: Excitation, f: np.ndarray, rail_impedance: np.ndarray, pi_f_over_sq: np.ndarray, pi_f1_over_sq: np.ndarray, sdof_t: np.ndarray
+) -> dict[str, Any]:
     """Pi_F/Phi_r (Figs. 2.14/2.15) and, with the roughness, absolute spectra and band levels.
 
     ``pi_f_over_sq`` and ``pi_f1_over_sq`` [m^-2] are the exact integrated spectrum and its
@@ -58,15 +59,22 @@ def compute_excitation(block: Excitation, f: np.ndarray, rail_impedance: np.ndar
         keep = (b.lower >= f[covered].min()) & (b.upper <= f[covered].max())
         b = bands.Bands(*(np.asarray(a)[keep] for a in b))
         fc, sqc = f[covered], sq[covered]
-        band = {"nominal_hz": as_list(b.nominal), "lower_hz": as_list(b.lower), "upper_hz": as_list(b.upper),
-                "rail_force_db_re_1n": nullable(excitation.force_band_levels_db(fc, sqc, b.lower, b.upper)),
-                "sdof_floor_force_db_re_1n": nullable(excitation.force_band_levels_db(fc, sdof_abs[covered], b.lower, b.upper)),
-                "integrated_floor_force_db_re_1n_per_m": nullable(excitation.force_band_levels_db(fc, pi_abs[covered], b.lower, b.upper))}
+        band = {
+            "nominal_hz": as_list(b.nominal),
+            "lower_hz": as_list(b.lower),
+            "upper_hz": as_list(b.upper),
+            "rail_force_db_re_1n": nullable(excitation.force_band_levels_db(fc, sqc, b.lower, b.upper)),
+            "sdof_floor_force_db_re_1n": nullable(excitation.force_band_levels_db(fc, sdof_abs[covered], b.lower, b.upper)),
+            "integrated_floor_force_db_re_1n_per_m": nullable(excitation.force_band_levels_db(fc, pi_abs[covered], b.lower, b.upper)),
+        }
     return {
-        "speed_m_per_s": speed, "speed_given": e.speed.given,
+        "speed_m_per_s": speed,
+        "speed_given": e.speed.given,
         "wheel_mass_kg": (None if not np.isfinite(mass) else mass),
         "model": "velocity source, eq. 2.42" if not np.isfinite(mass) else "eq. 2.40 with z_w = -j omega M (eq. 2.41)",
-        "roughness_source": src, "roughness_wavelength_m": as_list(wl), "roughness_level_db": as_list(lv),
+        "roughness_source": src,
+        "roughness_wavelength_m": as_list(wl),
+        "roughness_level_db": as_list(lv),
         "covered_hz": ([float(f[covered].min()), float(f[covered].max())] if covered.any() else []),
         "spectra": {
             "pi_f_over_phi_db": as_list(10 * np.log10(pi_f_over_sq * sq_per_phi)),

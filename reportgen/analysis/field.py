@@ -67,7 +67,7 @@ def compute_field(fd: FieldData | None, f0_design: float) -> dict[str, Any] | No
             }
     # SDOF insertion loss in 1/3-octave bands for each damping of interest (viscous, eq. 2.49)
     cases = []
-    for z in (fd.laboratory_damping_ratio or []):
+    for z in fd.laboratory_damping_ratio or []:
         cases.append((f"laboratory ζ = {z:g}", float(z)))
     if il is not None:
         cases.append((f"inferred ζ = {out['adopted_damping_ratio']:.3f} (band average)", out["adopted_damping_ratio"]))
@@ -79,8 +79,13 @@ def compute_field(fd: FieldData | None, f0_design: float) -> dict[str, Any] | No
         _, ilc = field_nyc.sdof_band_insertion_loss(f0, z, "viscous", *FIELD_BANDS_HZ, band_average=False)
         curves.append({"label": label, "damping_ratio": z, "insertion_loss_db": as_list(ilb), "insertion_loss_at_centre_db": as_list(ilc)})
     if b is not None:
-        out["bands"] = {"nominal_hz": as_list(b.nominal), "center_hz": as_list(b.center), "lower_hz": as_list(b.lower),
-                        "upper_hz": as_list(b.upper), "curves": curves}
+        out["bands"] = {
+            "nominal_hz": as_list(b.nominal),
+            "center_hz": as_list(b.center),
+            "lower_hz": as_list(b.lower),
+            "upper_hz": as_list(b.upper),
+            "curves": curves,
+        }
     out["claims"] = _claims(out, f0, fd)
     out["stiffness_readings"] = stiffness_readings(fd)
     if fd.slab_length is not None and fd.train_length is not None:
@@ -98,15 +103,19 @@ def _claims(out: dict, f0: float, fd) -> list[dict[str, Any]]:
             il = np.array(c["insertion_loss_db"])
             above = nominal >= 25.0
             at_res = int(np.argmin(np.abs(np.log(nominal / f0))))
-            claims.append({
-                "id": "s3_9_effective_above_25_hz",
-                "claim": "§3.9: 'quite effective in reducing the forces ... at frequencies above 25 Hz'; "
-                         "'slightly detrimental effect near its resonant frequency (16 Hz)'",
-                "model": c["label"],
-                "holds": bool(np.all(il[above] > 0.0) and -10.0 <= il[at_res] < 0.0),
-                "evidence": (f"SDOF band IL from 25 Hz up: {il[above].min():.1f} to {il[above].max():.1f} dB; "
-                             f"in the {nominal[at_res]:g} Hz band: {il[at_res]:.1f} dB"),
-            })
+            claims.append(
+                {
+                    "id": "s3_9_effective_above_25_hz",
+                    "claim": "§3.9: 'quite effective in reducing the forces ... at frequencies above 25 Hz'; "
+                    "'slightly detrimental effect near its resonant frequency (16 Hz)'",
+                    "model": c["label"],
+                    "holds": bool(np.all(il[above] > 0.0) and -10.0 <= il[at_res] < 0.0),
+                    "evidence": (
+                        f"SDOF band IL from 25 Hz up: {il[above].min():.1f} to {il[above].max():.1f} dB; "
+                        f"in the {nominal[at_res]:g} Hz band: {il[at_res]:.1f} dB"
+                    ),
+                }
+            )
     # §4: 8 Hz vs 25 Hz, both damping models, each damping of interest
     zetas = [(c["label"], c["damping_ratio"]) for c in (bands["curves"] if bands else [])]
     for label, z in zetas:
@@ -114,20 +123,28 @@ def _claims(out: dict, f0: float, fd) -> list[dict[str, Any]]:
             b, diff = field_nyc.design_il_difference(damping, dtype, CLAIM_LOW_HZ, CLAIM_HIGH_HZ, *FIELD_BANDS_HZ)
             runs = field_nyc.band_ranges_within(b.nominal, diff, *CLAIM_RANGE_DB)
             important = (b.nominal >= 31.5) & (b.nominal <= 125.0)
-            claims.append({
-                "id": "s4_8_hz_vs_25_hz",
-                "claim": "§4: 'the 8 Hz system ... 5 to 10 dB better than ... the 25 Hz system'",
-                "model": f"{dtype} damping, {'ζ' if dtype == 'viscous' else 'η'} = {damping:.3g} ({label.split(' ')[0]})",
-                "holds": bool(np.all((diff[important] >= CLAIM_RANGE_DB[0]) & (diff[important] <= CLAIM_RANGE_DB[1]))),
-                "at_least_lower_bound": bool(np.all(diff[important] >= CLAIM_RANGE_DB[0])),
-                "evidence": (f"IL(8 Hz) − IL(25 Hz) in the 31.5–125 Hz bands: {diff[important].min():.1f} to "
-                             f"{diff[important].max():.1f} dB "
-                             + ("(at least 5 dB better everywhere there: the claim is conservative)"
-                                if np.all(diff[important] >= CLAIM_RANGE_DB[0]) else "(less than 5 dB in places)")
-                             + "; within 5–10 dB in the bands "
-                             + (", ".join(f"{a:g}–{c:g} Hz" if a != c else f"{a:g} Hz" for a, c in runs) if runs else "none")),
-                "bands_nominal_hz": as_list(b.nominal), "difference_db": as_list(diff),
-            })
+            claims.append(
+                {
+                    "id": "s4_8_hz_vs_25_hz",
+                    "claim": "§4: 'the 8 Hz system ... 5 to 10 dB better than ... the 25 Hz system'",
+                    "model": f"{dtype} damping, {'ζ' if dtype == 'viscous' else 'η'} = {damping:.3g} ({label.split(' ')[0]})",
+                    "holds": bool(np.all((diff[important] >= CLAIM_RANGE_DB[0]) & (diff[important] <= CLAIM_RANGE_DB[1]))),
+                    "at_least_lower_bound": bool(np.all(diff[important] >= CLAIM_RANGE_DB[0])),
+                    "evidence": (
+                        f"IL(8 Hz) − IL(25 Hz) in the 31.5–125 Hz bands: {diff[important].min():.1f} to "
+                        f"{diff[important].max():.1f} dB "
+                        + (
+                            "(at least 5 dB better everywhere there: the claim is conservative)"
+                            if np.all(diff[important] >= CLAIM_RANGE_DB[0])
+                            else "(less than 5 dB in places)"
+                        )
+                        + "; within 5–10 dB in the bands "
+                        + (", ".join(f"{a:g}–{c:g} Hz" if a != c else f"{a:g} Hz" for a, c in runs) if runs else "none")
+                    ),
+                    "bands_nominal_hz": as_list(b.nominal),
+                    "difference_db": as_list(diff),
+                }
+            )
     return claims
 
 
@@ -137,12 +154,19 @@ def stiffness_readings(fd: FieldData | None) -> list[dict[str, Any]] | None:
         return None
     f0 = fd.measured_resonance.si
     rows = []
-    for reading, text in (("as_printed", "2.5e7 lbf/ft per foot of slab (as printed)"),
-                          ("lbf_per_in", "2.5e7 lbf/in per foot of slab"),
-                          ("per_section", "2.5e7 lbf/ft for one 50-ft section"),
-                          ("per_slab", "2.5e7 lbf/ft for the 200-ft slab")):
+    for reading, text in (
+        ("as_printed", "2.5e7 lbf/ft per foot of slab (as printed)"),
+        ("lbf_per_in", "2.5e7 lbf/in per foot of slab"),
+        ("per_section", "2.5e7 lbf/ft for one 50-ft section"),
+        ("per_slab", "2.5e7 lbf/ft for the 200-ft slab"),
+    ):
         c = field_nyc.check_overall_stiffness(reading, resonance_hz=f0)
-        rows.append({"reading": text, "stiffness_per_length_n_per_m2": c.stiffness_per_length,
-                     "implied_mass_per_length_kg_per_m": c.implied_mass_per_length,
-                     "ratio_to_plausible_slab": list(c.ratio)})
+        rows.append(
+            {
+                "reading": text,
+                "stiffness_per_length_n_per_m2": c.stiffness_per_length,
+                "implied_mass_per_length_kg_per_m": c.implied_mass_per_length,
+                "ratio_to_plausible_slab": list(c.ratio),
+            }
+        )
     return rows

@@ -40,10 +40,12 @@ def _band(table: dict | None, key: str, nominal: float):
 def design_metrics(results: dict[str, Any]) -> dict[str, Any]:
     """The metrics of one computed design (None where the scenario does not provide it)."""
     d = results["derived"]
-    out: dict[str, Any] = {"resonance_hz": d.get("slab_resonance_hz"),
-                           "pi_f_10_175_db": d.get("integrated_force_10_175_hz_db"),
-                           "il_exact_10_175_db": d.get("insertion_loss_10_175_hz_db"),
-                           "rail_deflection_m": d.get("max_rail_deflection_m")}
+    out: dict[str, Any] = {
+        "resonance_hz": d.get("slab_resonance_hz"),
+        "pi_f_10_175_db": d.get("integrated_force_10_175_hz_db"),
+        "il_exact_10_175_db": d.get("insertion_loss_10_175_hz_db"),
+        "rail_deflection_m": d.get("max_rail_deflection_m"),
+    }
     sdof_oct = results.get("bands", {}).get("octave")
     slab_oct = results.get("slab", {}).get("octave_bands")
     for tag, nominal in OCTAVES.items():

@@ -134,13 +134,13 @@ def _strip_section(tr: FloatingSlabTrack) -> StripSection:
 
 def _tie_section(tr: FloatingTiesTrack) -> TieSection:
     t = tr.ties
-    return TieSection(t.mass_per_area_si, t.cross_bending_stiffness_per_length_si, t.length.si, t.poisson_ratio,
-                      t.spacing.si, t.width.si, t.mass_si)
+    return TieSection(
+        t.mass_per_area_si, t.cross_bending_stiffness_per_length_si, t.length.si, t.poisson_ratio, t.spacing.si, t.width.si, t.mass_si
+    )
 
 
 #: ``track.system`` -> the cross-section of its full model.
-SECTIONS: dict[str, Callable[[Any], StripSection | TieSection]] = {
-    "floating_slab": _strip_section, "floating_ties": _tie_section}
+SECTIONS: dict[str, Callable[[Any], StripSection | TieSection]] = {"floating_slab": _strip_section, "floating_ties": _tie_section}
 
 
 def _track(sc: Scenario, ks: float, damping: SupportDamping) -> TrackAssembly | None:
@@ -160,5 +160,6 @@ def build_parts(sc: Scenario) -> DesignParts:
     pad, air = pad_stiffness_per_area(sc), air_stiffness_per_area(sc)
     damping = support_damping(sc)
     z = sc.track.rail.section_modulus if sc.track.rail is not None else None
-    return DesignParts(sc.track.mass_per_area_si, sc.track.width_si, pad, air, damping,
-                       _track(sc, pad + air, damping), None if z is None else z.si)
+    return DesignParts(
+        sc.track.mass_per_area_si, sc.track.width_si, pad, air, damping, _track(sc, pad + air, damping), None if z is None else z.si
+    )

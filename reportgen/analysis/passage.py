@@ -27,14 +27,24 @@ def compute_passage(train: Train | None, resonance_hz: float, resonance_label: s
         for key, name in (("car", "car"), ("truck_pair", "near_truck_pair"), ("axle", "wheel")):
             entry[key] = float(pf[name])
             entry[f"{key}_octaves_from_resonance"] = float(passage.octave_distance(entry[key], resonance_hz))
-        flags = cast(dict[str, bool], passage.flag_near_resonance(
-            {k: entry[k] for k in ("car", "truck_pair", "axle")}, resonance_hz, NEAR_OCTAVES))
+        flags = cast(
+            dict[str, bool], passage.flag_near_resonance({k: entry[k] for k in ("car", "truck_pair", "axle")}, resonance_hz, NEAR_OCTAVES)
+        )
         near = [k for k, flagged in flags.items() if flagged]
         entry["near_resonance"] = near
         rows.append(entry)
     flagged = [(r["speed_given"], k) for r in rows for k in r["near_resonance"]]
     distance = min(abs(r[f"{k}_octaves_from_resonance"]) for r in rows for k in ("car", "truck_pair", "axle"))
     check = checks.passage_near_resonance(distance, flagged, resonance_hz, NEAR_OCTAVES, resonance_label).as_dict()
-    return {"passbys": rows, "resonance_hz": resonance_hz, "near_octaves": NEAR_OCTAVES, "check": check,
-            "geometry": {"axle_spacing_m": t.axle_spacing.si, "neighbouring_truck_distance_m": t.neighbouring_truck_distance_si,
-                         "car_length_m": t.car_length.si, "truck_centres_m": t.truck_centres_si}}
+    return {
+        "passbys": rows,
+        "resonance_hz": resonance_hz,
+        "near_octaves": NEAR_OCTAVES,
+        "check": check,
+        "geometry": {
+            "axle_spacing_m": t.axle_spacing.si,
+            "neighbouring_truck_distance_m": t.neighbouring_truck_distance_si,
+            "car_length_m": t.car_length.si,
+            "truck_centres_m": t.truck_centres_si,
+        },
+    }

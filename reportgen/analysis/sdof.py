@@ -19,8 +19,7 @@ RESONANCE_RANGE_HZ = checks.RESONANCE_RANGE_HZ
 SUMMARY_FREQUENCIES_HZ = (8.0, 16.0, 31.5, 63.0, 125.0, 250.0)
 
 
-def compute_sdof(parts: DesignParts, f: np.ndarray, band_range_hz: tuple[float, float],
-                 damping_family: Sequence[float]) -> dict[str, Any]:
+def compute_sdof(parts: DesignParts, f: np.ndarray, band_range_hz: tuple[float, float], damping_family: Sequence[float]) -> dict[str, Any]:
     """SDOF model (§1.3, §2.9): derived quantities, spectra, family, checks.
 
     ``band_range_hz`` is the scenario's frequency range (for the band table),
@@ -51,12 +50,20 @@ def compute_sdof(parts: DesignParts, f: np.ndarray, band_range_hz: tuple[float, 
     for fs in SUMMARY_FREQUENCIES_HZ + (f0,):
         ds = dm.on_grid(np.array([fs]))
         ts = float(sdof_transmissibility(kind, fs, f0, ds[0]))
-        summary.append({"frequency_hz": float(fs), "transmissibility_db": float(sdof.transmissibility_db(ts)),
-                        "insertion_loss_db": float(sdof.insertion_loss_db(ts)), "at_resonance": bool(fs == f0)})
+        summary.append(
+            {
+                "frequency_hz": float(fs),
+                "transmissibility_db": float(sdof.transmissibility_db(ts)),
+                "insertion_loss_db": float(sdof.insertion_loss_db(ts)),
+                "at_resonance": bool(fs == f0),
+            }
+        )
     summary.sort(key=lambda r: r["frequency_hz"])
     ratio = np.geomspace(0.1, 10.0, 400)
-    family = [{"damping_ratio": float(z), "transmissibility_db": as_list(sdof.transmissibility_db(sdof.transmissibility_viscous(ratio, 1.0, z)))}
-              for z in damping_family]
+    family = [
+        {"damping_ratio": float(z), "transmissibility_db": as_list(sdof.transmissibility_db(sdof.transmissibility_viscous(ratio, 1.0, z)))}
+        for z in damping_family
+    ]
     dr = dm.on_grid(ratio * f0)
     design_curve = as_list(sdof.transmissibility_db(sdof_transmissibility(kind, ratio * f0, f0, dr)))
     derived = {
@@ -115,8 +122,10 @@ def sdof_band_table(damping: SupportDamping, f0: float, band_range_hz: tuple[flo
         b = bands_in_range(*band_range_hz, fraction)
         t2 = bands.band_energy_average_function(t_of_f, b.lower, b.upper)
         out[name] = {
-            "nominal_hz": as_list(b.nominal), "center_hz": as_list(b.center),
-            "lower_hz": as_list(b.lower), "upper_hz": as_list(b.upper),
+            "nominal_hz": as_list(b.nominal),
+            "center_hz": as_list(b.center),
+            "lower_hz": as_list(b.lower),
+            "upper_hz": as_list(b.upper),
             "sdof_insertion_loss_db": as_list(-10.0 * np.log10(t2)),
         }
     return out

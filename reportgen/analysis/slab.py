@@ -32,8 +32,7 @@ N_ELEMENTS = 20
 
 #: Strip-mode indices shown individually: translation, rocking, first three elastic modes.
 SHOWN_MODES = 5
-MODE_NAMES = ["translation (n=1)", "rocking (not in 1975)", "1st elastic (1975 n=2)", "2nd elastic (1975 n=3)",
-              "3rd elastic (1975 n=4)"]
+MODE_NAMES = ["translation (n=1)", "rocking (not in 1975)", "1st elastic (1975 n=2)", "2nd elastic (1975 n=3)", "3rd elastic (1975 n=4)"]
 
 
 def db10(x) -> np.ndarray:
@@ -63,8 +62,10 @@ def mode_contributions(f: np.ndarray, per_mode: np.ndarray, total: np.ndarray) -
     n_show = min(SHOWN_MODES, per_mode.shape[0])
     share = per_mode[:n_show] / total
     return {
-        "per_mode_db": [{"mode": MODE_NAMES[i], "index": i, "db": as_list(db10(per_mode[i])),
-                         "share_at_100_hz": float(np.interp(100.0, f, share[i]))} for i in range(n_show)],
+        "per_mode_db": [
+            {"mode": MODE_NAMES[i], "index": i, "db": as_list(db10(per_mode[i])), "share_at_100_hz": float(np.interp(100.0, f, share[i]))}
+            for i in range(n_show)
+        ],
         "rest_modes_db": as_list(db10(np.maximum(per_mode[n_show:].sum(axis=0), 1e-300))),
     }
 
@@ -76,15 +77,15 @@ def exact_spectra(track: TrackAssembly, f: np.ndarray, modes=None) -> dict[str, 
     return {"total": res.total, "per_mode": res.per_mode, "rigid": ref}
 
 
-def weighted_and_octaves(f: np.ndarray, total: np.ndarray, rigid: np.ndarray,
-                         extra: dict[str, np.ndarray] | None = None) -> tuple[dict[str, float], dict[str, Any]]:
+def weighted_and_octaves(
+    f: np.ndarray, total: np.ndarray, rigid: np.ndarray, extra: dict[str, np.ndarray] | None = None
+) -> tuple[dict[str, float], dict[str, Any]]:
     """Band average 10-175 Hz (§2.11) and octave bands of the exact and rigid-mount Pi_F/S_q
     (dB), with the insertion loss; ``extra`` spectra [m^-2] are added to the octave table as dB."""
     lo, hi = WEIGHTED_RANGE_HZ
     weighted = {}
     if f[0] <= lo and f[-1] >= hi:
-        weighted = {"exact_db": 10 * np.log10(band_weighted(f, total, lo, hi)),
-                    "rigid_db": 10 * np.log10(band_weighted(f, rigid, lo, hi))}
+        weighted = {"exact_db": 10 * np.log10(band_weighted(f, total, lo, hi)), "rigid_db": 10 * np.log10(band_weighted(f, rigid, lo, hi))}
         weighted["insertion_loss_db"] = weighted["rigid_db"] - weighted["exact_db"]
     extra = extra or {}
     octs = octave_table(f, {"exact": total, "rigid": rigid, **extra}, float(f[0]), float(f[-1]), 1)
@@ -101,8 +102,7 @@ def coincidences(rail: RailParameters, slab: SlabParameters, f: np.ndarray) -> t
     return coinc, [c for c in coinc if f[0] <= c <= f[-1]]
 
 
-def compute_slab(track: TrackAssembly, f: np.ndarray, excitation: Excitation | None = None, *,
-                 full: bool = True) -> dict[str, Any]:
+def compute_slab(track: TrackAssembly, f: np.ndarray, excitation: Excitation | None = None, *, full: bool = True) -> dict[str, Any]:
     """Everything the full floating-slab report shows.
 
     With ``full=False`` only what the design metrics need (exact Pi_F on ``f``, the
@@ -117,9 +117,16 @@ def compute_slab(track: TrackAssembly, f: np.ndarray, excitation: Excitation | N
     approx = _approximations(rail, slab, f, psi0, p)
     coinc, in_range = coincidences(rail, slab, f)
     coinc_rock = slab_exact.coincidence_frequencies(rail, slab, float(f[-1]), n_elements=N_ELEMENTS, mode=1)
-    weighted, octs = weighted_and_octaves(f, ex["total"], ex["rigid"], {
-        "light_damping_1975_db": np.maximum(approx["light_total"], 1e-300),
-        "nonresonant_1975_db": approx["nonres_239"], "nonresonant_chained_db": approx["nonres_chained"]})
+    weighted, octs = weighted_and_octaves(
+        f,
+        ex["total"],
+        ex["rigid"],
+        {
+            "light_damping_1975_db": np.maximum(approx["light_total"], 1e-300),
+            "nonresonant_1975_db": approx["nonres_239"],
+            "nonresonant_chained_db": approx["nonres_chained"],
+        },
+    )
     thirds = octave_table(f, {"exact": ex["total"]}, float(f[0]), float(f[-1]), 3)
     thirds["exact_db"] = as_list(db10(thirds.pop("exact")))
     derived = {**_derived(rail, slab, f, p, sm, psi0, coinc, coinc_rock, approx), **_weighted_peak(f, ex["total"], weighted)}
@@ -159,18 +166,25 @@ def _exact(track: TrackAssembly, f: np.ndarray) -> dict[str, Any]:
     ex = exact_spectra(track, fu, modes)
     on_f = np.searchsorted(fu, f)
     receptance = slab_exact.track_receptance(track, f, n_elements=N_ELEMENTS, modes=modes)
-    return {"fu": fu, "fb_max": fb_max, "total_u": ex["total"], "per_mode_u": ex["per_mode"],
-            "total": ex["total"][on_f], "per_mode": ex["per_mode"][:, on_f], "rigid": ex["rigid"][on_f],
-            "receptance": receptance, "z_exact": 1.0 / (-1j * (2 * np.pi * f) * receptance),
-            "receptance_rigid": slab_exact.track_receptance(track.reference(), f)}
+    return {
+        "fu": fu,
+        "fb_max": fb_max,
+        "total_u": ex["total"],
+        "per_mode_u": ex["per_mode"],
+        "total": ex["total"][on_f],
+        "per_mode": ex["per_mode"][:, on_f],
+        "rigid": ex["rigid"][on_f],
+        "receptance": receptance,
+        "z_exact": 1.0 / (-1j * (2 * np.pi * f) * receptance),
+        "receptance_rigid": slab_exact.track_receptance(track.reference(), f),
+    }
 
 
 def _approximations(rail: RailParameters, slab: SlabParameters, f: np.ndarray, psi0: np.ndarray, p) -> dict[str, Any]:
     """The 1975 approximations as published (with the repairs in docs/errata.md), on ``f``."""
     omega = 2 * np.pi * f
     light1 = slab_1975.integrated_spectrum_light_damping(omega, rail, slab, n=1, psi=1.0)
-    light_elastic = [slab_1975.integrated_spectrum_light_damping(omega, rail, slab, n=n, psi=float(psi0[n]))
-                     for n in (2, 3, 4)]
+    light_elastic = [slab_1975.integrated_spectrum_light_damping(omega, rail, slab, n=n, psi=float(psi0[n])) for n in (2, 3, 4)]
     return {
         "light1": light1,
         "light_total": light1 + sum(light_elastic),
@@ -196,12 +210,17 @@ def _dispersion(rail: RailParameters, slab: SlabParameters, f_max: float) -> dic
     slab_approx = []
     for n in (1, 2, 3, 4):
         g4 = cross_modes_1975.cross_wavenumber(kx, n, slab.width) ** 4
-        slab_approx.append(np.sqrt(np.maximum(slab.bending_stiffness * (kx**4 + g4) + slab.support_stiffness, 0)
-                                   / slab.mass_per_area))
+        slab_approx.append(np.sqrt(np.maximum(slab.bending_stiffness * (kx**4 + g4) + slab.support_stiffness, 0) / slab.mass_per_area))
     # the rail curve for three fastener stiffnesses (Fig. 2.2): x 1/4, x 1, x 4
-    rail_family = [(fac, rail_model.dispersion_frequency(
-        RailParameters(rail.mass_per_length, rail.bending_stiffness, fac * rail.fastener_stiffness,
-                       rail.fastener_loss_factor), kx)) for fac in (0.25, 1.0, 4.0)]
+    rail_family = [
+        (
+            fac,
+            rail_model.dispersion_frequency(
+                RailParameters(rail.mass_per_length, rail.bending_stiffness, fac * rail.fastener_stiffness, rail.fastener_loss_factor), kx
+            ),
+        )
+        for fac in (0.25, 1.0, 4.0)
+    ]
     return {
         "kx_per_m": as_list(kx),
         "coupled_hz": [as_list(disp.coupled[:, j] / (2 * np.pi)) for j in range(min(8, disp.coupled.shape[1]))],
@@ -245,8 +264,7 @@ def _transmissibility(rail: RailParameters, slab: SlabParameters, omega_os: floa
     for kl in (0.0, 1.0, 2.0, 4.0, 8.0):
         t = slab_exact.mode_transmissibility(rail, slab, kl / slab.width, ft, n_elements=N_ELEMENTS)
         fig210.append({"kx_l": kl, "t_db": as_list(20 * np.log10(np.abs(t[2]).ravel()))})
-    return {"omega_over_omega_os": as_list(ratio), "fig_2_9": fig29,
-            "eq_2_53_db": as_list(20 * np.log10(t253)), "fig_2_10": fig210}
+    return {"omega_over_omega_os": as_list(ratio), "fig_2_9": fig29, "eq_2_53_db": as_list(20 * np.log10(t253)), "fig_2_10": fig210}
 
 
 def _bands_5hz(ex: dict[str, Any], rail: RailParameters, slab: SlabParameters, f_max: float) -> dict[str, Any]:
@@ -256,7 +274,9 @@ def _bands_5hz(ex: dict[str, Any], rail: RailParameters, slab: SlabParameters, f
     light5 = slab_1975.integrated_spectrum_light_damping(2 * np.pi * fu, rail, slab, n=1, psi=1.0)
     lo5, up5 = cw.lower, cw.upper
     return {
-        "lower_hz": as_list(cw.lower), "upper_hz": as_list(cw.upper), "center_hz": as_list(cw.center),
+        "lower_hz": as_list(cw.lower),
+        "upper_hz": as_list(cw.upper),
+        "center_hz": as_list(cw.center),
         "exact_total_db": as_list(db10(bands.band_average(fu, ex["total_u"], lo5, up5))),
         "exact_mode1_db": as_list(db10(bands.band_average(fu, ex["per_mode_u"][0], lo5, up5))),
         "light_damping_mode1_1975_db": as_list(db10(np.maximum(bands.band_average(fu, light5, lo5, up5), 1e-300))),
@@ -272,11 +292,21 @@ def _weighted_peak(f: np.ndarray, total: np.ndarray, weighted: dict[str, float])
     }
 
 
-def _derived(rail: RailParameters, slab: SlabParameters, f: np.ndarray, p, sm: strip_modes.StripModes,
-             psi0: np.ndarray, coinc: np.ndarray, coinc_rock: np.ndarray, approx: dict[str, Any]) -> dict[str, Any]:
+def _derived(
+    rail: RailParameters,
+    slab: SlabParameters,
+    f: np.ndarray,
+    p,
+    sm: strip_modes.StripModes,
+    psi0: np.ndarray,
+    coinc: np.ndarray,
+    coinc_rock: np.ndarray,
+    approx: dict[str, Any],
+) -> dict[str, Any]:
     cut_exact = np.sort(np.asarray(sm.cut_on_frequencies(), dtype=np.float64)) / (2 * np.pi)
-    cut_1975 = [float(cross_modes_1975.cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi)
-                for n in (1, 2, 3, 4)]
+    cut_1975 = [
+        float(cross_modes_1975.cut_on_frequency(n, slab.width, p.omega_os, p.omega_or, p.kappa2)) / (2 * np.pi) for n in (1, 2, 3, 4)
+    ]
     coinc_1975 = slab_1975.coincidence_frequency(rail, slab, n=1)
     nonres_ok, light_ratio = approx["nonres_ok"], approx["light_ratio"]
     return {
@@ -291,7 +321,7 @@ def _derived(rail: RailParameters, slab: SlabParameters, f: np.ndarray, p, sm: s
         "fastener_stiffness_per_length_n_per_m2": rail.fastener_stiffness,
         "cross_mode_cutoffs_hz": as_list(cut_exact),
         "cross_mode_cutoffs_1975_hz": cut_1975,
-        "psi_y0_at_kx0": as_list(psi0[:min(SHOWN_MODES, psi0.size)]),
+        "psi_y0_at_kx0": as_list(psi0[: min(SHOWN_MODES, psi0.size)]),
         "coincidence_hz": as_list(coinc),
         "coincidence_rocking_hz": as_list(coinc_rock),
         "coincidence_hz_1975": (None if coinc_1975 is None else float(coinc_1975)),
@@ -335,11 +365,16 @@ def _compute_slab_metrics(track: TrackAssembly, f: np.ndarray) -> dict[str, Any]
     coinc, in_range = coincidences(rail, slab, f)
     p = slab_1975.derived_parameters(rail, slab)
     return {
-        "derived": {"rail_resonance_hz": p.omega_or / (2 * np.pi), "coincidence_hz": as_list(coinc),
-                    "integrated_force_10_175_hz_db": weighted.get("exact_db"),
-                    "insertion_loss_10_175_hz_db": weighted.get("insertion_loss_db")},
-        "spectra": {"integrated_force_exact_db": as_list(db10(ex["total"])),
-                    "insertion_loss_exact_db": as_list(db10(ex["rigid"]) - db10(ex["total"]))},
+        "derived": {
+            "rail_resonance_hz": p.omega_or / (2 * np.pi),
+            "coincidence_hz": as_list(coinc),
+            "integrated_force_10_175_hz_db": weighted.get("exact_db"),
+            "insertion_loss_10_175_hz_db": weighted.get("insertion_loss_db"),
+        },
+        "spectra": {
+            "integrated_force_exact_db": as_list(db10(ex["total"])),
+            "insertion_loss_exact_db": as_list(db10(ex["rigid"]) - db10(ex["total"])),
+        },
         "slab": {"octave_bands": octs, "weighted_10_175": weighted, "coincidence_in_range_hz": as_list(in_range)},
         "checks": [checks.coincidence(float(f[0]), float(f[-1]), in_range, []).as_dict()],
     }

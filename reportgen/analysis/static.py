@@ -10,7 +10,7 @@ import numpy as np
 
 from reportgen.analysis import checks
 from reportgen.analysis.parts import DesignParts
-from reportgen.models import static_track
+from reportgen.models import static_track, two_layer_track
 from reportgen.models.parameters import RailParameters
 from reportgen.models.track import StripSection, Support, TieSection
 from reportgen.scenario import Limits, Train
@@ -23,13 +23,18 @@ INFLUENCE_EXTENT = 12.0
 def _tie_influence(rail: RailParameters, sec: TieSection, support: Support, pad_stiffness_per_area: float):
     """Rail on fastener and tie pad in series: a Hetényi beam on a Winkler foundation."""
     k_pad = pad_stiffness_per_area * sec.width * sec.spacing
-    k = float(static_track.floating_tie_foundation_modulus(rail.fastener_stiffness, k_pad, sec.spacing))
+    k = float(two_layer_track.floating_tie_foundation_modulus(rail.fastener_stiffness, k_pad, sec.spacing))
     beta = float(static_track.winkler_beta(rail.bending_stiffness, k))
     x = np.linspace(0.0, INFLUENCE_EXTENT / beta, 600)
     w = static_track.winkler_deflection(x, 1.0, rail.bending_stiffness, k)
     m = static_track.winkler_moment(x, 1.0, rail.bending_stiffness, k)
-    return x, w, m, ("rail on fastener and tie pad in series (Hetényi beam on elastic foundation); "
-                     "each rail carries half the pad of a tie"), {"foundation_modulus_n_per_m2": k, "beta_per_m": beta}
+    return (
+        x,
+        w,
+        m,
+        ("rail on fastener and tie pad in series (Hetényi beam on elastic foundation); each rail carries half the pad of a tie"),
+        {"foundation_modulus_n_per_m2": k, "beta_per_m": beta},
+    )
 
 
 def _slab_influence(rail: RailParameters, sec: StripSection, support: Support, pad_stiffness_per_area: float):
@@ -37,23 +42,29 @@ def _slab_influence(rail: RailParameters, sec: StripSection, support: Support, p
     beta = float(static_track.winkler_beta(rail.bending_stiffness, rail.fastener_stiffness))
     x = np.linspace(0.0, INFLUENCE_EXTENT / beta * 4.0, 800)
     args = (rail.bending_stiffness, rail.fastener_stiffness, sec.bending_stiffness, sec.width, support.stiffness_per_area)
-    w = static_track.two_layer_rail_deflection(x, 1.0, *args)
-    m = static_track.two_layer_rail_moment(x, 1.0, *args)
-    return x, w, m, ("two-layer model: rail on fasteners on the slab as a beam (D L) on its supports; "
-                     "each rail acts on half the slab width"), {"beta_rail_on_fasteners_per_m": beta}
+    w = two_layer_track.two_layer_rail_deflection(x, 1.0, *args)
+    m = two_layer_track.two_layer_rail_moment(x, 1.0, *args)
+    return (
+        x,
+        w,
+        m,
+        ("two-layer model: rail on fasteners on the slab as a beam (D L) on its supports; each rail acts on half the slab width"),
+        {"beta_rail_on_fasteners_per_m": beta},
+    )
 
 
 #: Section type -> its single-wheel influence lines w(x)/P [m/N], M(x)/P [m], a label and extra data.
 INFLUENCE: dict[type, Callable[..., tuple[np.ndarray, np.ndarray, np.ndarray, str, dict[str, float]]]] = {
-    TieSection: _tie_influence, StripSection: _slab_influence}
+    TieSection: _tie_influence,
+    StripSection: _slab_influence,
+}
 
 
 def compute_static(parts: DesignParts, train: Train | None, limits: Limits) -> dict[str, Any] | None:
     """Rail deflection and stress under the scenario's train; None without rail, train or axle load."""
     out: dict[str, Any] = {"checks": []}
     ks_air = parts.air_stiffness_per_area
-    out["support"] = {"pad_stiffness_per_area_n_per_m3": parts.pad_stiffness_per_area,
-                      "air_stiffness_per_area_n_per_m3": ks_air}
+    out["support"] = {"pad_stiffness_per_area_n_per_m3": parts.pad_stiffness_per_area, "air_stiffness_per_area_n_per_m3": ks_air}
     width = parts.width
     if limits.target_resonance is not None and width is not None:
         k_len = (parts.pad_stiffness_per_area + ks_air) * width
@@ -65,26 +76,33 @@ def compute_static(parts: DesignParts, train: Train | None, limits: Limits) -> d
         return out if len(out) > 2 else None
     tr = parts.track
     assert tr.support is not None  # a floating section
-    x, w1, m1, model, extra = INFLUENCE[type(tr.section)](tr.rail.parameters(), tr.section, tr.support,
-                                                          parts.pad_stiffness_per_area)
+    x, w1, m1, model, extra = INFLUENCE[type(tr.section)](tr.rail.parameters(), tr.section, tr.support, parts.pad_stiffness_per_area)
     pos = static_track.axle_positions(t.axle_spacing.si, t.truck_centres_si, t.car_length.si, t.cars)
     wheel = 0.5 * t.axle_load.si
     r = static_track.train_extremes(x, w1, m1, pos, wheel)
-    out.update({
-        "model": model, **extra,
-        "wheel_load_n": wheel, "axle_positions_m": [float(p) for p in pos],
-        "max_rail_deflection_m": float(r["max_deflection"]), "x_max_deflection_m": float(r["x_max_deflection"]),
-        "single_wheel_deflection_m": float(wheel * w1[0]),
-        "max_sagging_moment_n_m": float(r["max_moment"]), "max_hogging_moment_n_m": float(r["min_moment"]),
-        "influence": {"x_m": [float(v) for v in x[::4]], "deflection_m_per_n": [float(v) for v in w1[::4]]},
-    })
+    out.update(
+        {
+            "model": model,
+            **extra,
+            "wheel_load_n": wheel,
+            "axle_positions_m": [float(p) for p in pos],
+            "max_rail_deflection_m": float(r["max_deflection"]),
+            "x_max_deflection_m": float(r["x_max_deflection"]),
+            "single_wheel_deflection_m": float(wheel * w1[0]),
+            "max_sagging_moment_n_m": float(r["max_moment"]),
+            "max_hogging_moment_n_m": float(r["min_moment"]),
+            "influence": {"x_m": [float(v) for v in x[::4]], "deflection_m_per_n": [float(v) for v in w1[::4]]},
+        }
+    )
     if parts.section_modulus is not None:
         m_abs = max(abs(r["max_moment"]), abs(r["min_moment"]))
         out["max_rail_stress_pa"] = float(static_track.bending_stress(m_abs, parts.section_modulus))
     if limits.rail_deflection is not None:
-        out["checks"].append(checks.rail_deflection(out["max_rail_deflection_m"], limits.rail_deflection.si,
-                                                    limits.rail_deflection.given).as_dict())
+        out["checks"].append(
+            checks.rail_deflection(out["max_rail_deflection_m"], limits.rail_deflection.si, limits.rail_deflection.given).as_dict()
+        )
     if limits.rail_bending_stress is not None and "max_rail_stress_pa" in out:
-        out["checks"].append(checks.rail_stress(out["max_rail_stress_pa"], limits.rail_bending_stress.si,
-                                                limits.rail_bending_stress.given).as_dict())
+        out["checks"].append(
+            checks.rail_stress(out["max_rail_stress_pa"], limits.rail_bending_stress.si, limits.rail_bending_stress.given).as_dict()
+        )
     return out

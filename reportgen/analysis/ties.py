@@ -40,8 +40,7 @@ def compute_ties(track: TrackAssembly, f: np.ndarray, excitation: Excitation | N
     cross_hz = strip_modes.cut_on_frequencies(ties, modes.gamma4) / (2 * np.pi)
     e1975 = _published(omega, rail, ties)
     t_sdof = transmissibility_solid(f, omega_os / (2 * np.pi), ties.support_loss_factor)
-    weighted, octs = weighted_and_octaves(f, total, rigid, {"eq_2_58_db": e1975["e258"],
-                                                            "eq_2_58_corrected_db": e1975["e258c"]})
+    weighted, octs = weighted_and_octaves(f, total, rigid, {"eq_2_58_db": e1975["e258"], "eq_2_58_corrected_db": e1975["e258c"]})
     psi = modes.psi
     L = ties.width
     derived = {
@@ -60,7 +59,7 @@ def compute_ties(track: TrackAssembly, f: np.ndarray, excitation: Excitation | N
         "coincidence_hz": [],
         "integrated_force_10_175_hz_db": weighted.get("exact_db"),
         "insertion_loss_10_175_hz_db": weighted.get("insertion_loss_db"),
-        "psi_y0_at_kx0": as_list(psi[:min(SHOWN_MODES, per_mode.shape[0])]),
+        "psi_y0_at_kx0": as_list(psi[: min(SHOWN_MODES, per_mode.shape[0])]),
     }
     spectra = {
         "integrated_force_exact_db": as_list(db10(total)),
@@ -90,9 +89,14 @@ def compute_ties(track: TrackAssembly, f: np.ndarray, excitation: Excitation | N
             "weighted_10_175": weighted,
         },
         "ties": {
-            "smeared": {"rho_s_kg_per_m2": ties.mass_per_area, "d_y_n_m": ties.bending_stiffness,
-                        "k_s_n_per_m3": ties.support_stiffness, "width_m": L, "spacing_m": sec.spacing,
-                        "tie_width_m": sec.tie_width},
+            "smeared": {
+                "rho_s_kg_per_m2": ties.mass_per_area,
+                "d_y_n_m": ties.bending_stiffness,
+                "k_s_n_per_m3": ties.support_stiffness,
+                "width_m": L,
+                "spacing_m": sec.spacing,
+                "tie_width_m": sec.tie_width,
+            },
             "claim_second_factor": _claim_second_factor(e1975["second"], e1975["second_correct"]),
         },
         "checks": [],
@@ -120,7 +124,13 @@ def _published(omega: np.ndarray, rail: RailParameters, ties: SlabParameters) ->
 
 def _claim_second_factor(second: float, second_correct: float) -> dict[str, Any]:
     ok = abs(second - 2.0) <= 0.5
-    return {"value": second, "correct_value": second_correct, "holds": bool(ok),
-            "text": (f"L(κ₁/64)^¼ = {second:.2f} for this design (the correct factor of the squared "
-                     f"integrand gives {second_correct:.2f}); §2.10 says “approximately two for typical "
-                     "floating-tie systems”: " + ("consistent" if ok else "not so here"))}
+    return {
+        "value": second,
+        "correct_value": second_correct,
+        "holds": bool(ok),
+        "text": (
+            f"L(κ₁/64)^¼ = {second:.2f} for this design (the correct factor of the squared "
+            f"integrand gives {second_correct:.2f}); §2.10 says “approximately two for typical "
+            "floating-tie systems”: " + ("consistent" if ok else "not so here")
+        ),
+    }

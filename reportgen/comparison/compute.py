@@ -94,8 +94,11 @@ def _design_entry(d: Any, sc: Any, r: dict[str, Any], overridden: bool) -> dict[
         "checks_passed": r["metrics"]["checks_passed"],
         "checks_total": r["metrics"]["checks_total"],
     }
-    per_mode = [{"mode": m["mode"], "index": m["index"], "role": OVERLAY_MODES[m["index"]], "db": m["db"]}
-                for m in slab.get("per_mode_db", []) if m["index"] in OVERLAY_MODES]
+    per_mode = [
+        {"mode": m["mode"], "index": m["index"], "role": OVERLAY_MODES[m["index"]], "db": m["db"]}
+        for m in slab.get("per_mode_db", [])
+        if m["index"] in OVERLAY_MODES
+    ]
     return {
         "name": d.scenario.name,
         "label": d.label,
@@ -114,8 +117,10 @@ def _design_entry(d: Any, sc: Any, r: dict[str, Any], overridden: bool) -> dict[
             "integrated_force_exact_db": r["spectra"].get("integrated_force_exact_db"),
             "per_mode_db": per_mode,
         },
-        "_octaves": {"sdof_il": [_band_value(sdof_oct, "sdof_insertion_loss_db", b) for b in BANDS],
-                     "exact_il": [_band_value(slab_oct, "insertion_loss_db", b) for b in BANDS] if has_exact else None},
+        "_octaves": {
+            "sdof_il": [_band_value(sdof_oct, "sdof_insertion_loss_db", b) for b in BANDS],
+            "exact_il": [_band_value(slab_oct, "insertion_loss_db", b) for b in BANDS] if has_exact else None,
+        },
     }
 
 
@@ -130,16 +135,32 @@ def _ranking(designs: list[dict[str, Any]]) -> list[dict[str, Any]]:
         group = sorted(group, key=lambda d: (d["summary"][key], d["name"]))
         for i, d in enumerate(group):
             v = d["summary"][key]
-            out.append({"rank": len(out) + 1, "rank_in_basis": i + 1, "name": d["name"], "label": d["label"], "basis": basis,
-                        "metric": metric, "value_db": v, "above_best_db": v - group[0]["summary"][key]})
+            out.append(
+                {
+                    "rank": len(out) + 1,
+                    "rank_in_basis": i + 1,
+                    "name": d["name"],
+                    "label": d["label"],
+                    "basis": basis,
+                    "metric": metric,
+                    "value_db": v,
+                    "above_best_db": v - group[0]["summary"][key],
+                }
+            )
     return out
 
 
-def _il_row(name: str, label: str, sdof: list[Any], exact: list[Any] | None, sdof_w: float | None,
-            exact_w: float | None) -> dict[str, Any]:
-    return {"name": name, "label": label, "sdof_db": sdof, "exact_db": exact,
-            "sdof_minus_exact_db": [_sub(a, b) for a, b in zip(sdof, exact, strict=False)] if exact is not None else None,
-            "sdof_10_175_db": sdof_w, "exact_10_175_db": exact_w, "sdof_minus_exact_10_175_db": _sub(sdof_w, exact_w)}
+def _il_row(name: str, label: str, sdof: list[Any], exact: list[Any] | None, sdof_w: float | None, exact_w: float | None) -> dict[str, Any]:
+    return {
+        "name": name,
+        "label": label,
+        "sdof_db": sdof,
+        "exact_db": exact,
+        "sdof_minus_exact_db": [_sub(a, b) for a, b in zip(sdof, exact, strict=False)] if exact is not None else None,
+        "sdof_10_175_db": sdof_w,
+        "exact_10_175_db": exact_w,
+        "sdof_minus_exact_10_175_db": _sub(sdof_w, exact_w),
+    }
 
 
 def _insertion_loss(designs: list[dict[str, Any]], ref_name: str) -> dict[str, Any]:
@@ -148,8 +169,16 @@ def _insertion_loss(designs: list[dict[str, Any]], ref_name: str) -> dict[str, A
     re_rigid = []
     for d in designs:
         s, o = d["summary"], d["_octaves"]
-        re_rigid.append(_il_row(d["name"], d["label"], o["sdof_il"], o["exact_il"],
-                                _neg(s["sdof_transmissibility_10_175_db"]), s["insertion_loss_exact_10_175_db"]))
+        re_rigid.append(
+            _il_row(
+                d["name"],
+                d["label"],
+                o["sdof_il"],
+                o["exact_il"],
+                _neg(s["sdof_transmissibility_10_175_db"]),
+                s["insertion_loss_exact_10_175_db"],
+            )
+        )
     re_ref = []
     for d in designs:
         if d is ref:
@@ -158,10 +187,19 @@ def _insertion_loss(designs: list[dict[str, Any]], ref_name: str) -> dict[str, A
         sdof = [_sub(a, b) for a, b in zip(rs["sdof_transmissibility_octave_db"], s["sdof_transmissibility_octave_db"], strict=False)]
         exact = None
         if rs["integrated_force_exact_octave_db"] is not None and s["integrated_force_exact_octave_db"] is not None:
-            exact = [_sub(a, b) for a, b in zip(rs["integrated_force_exact_octave_db"], s["integrated_force_exact_octave_db"], strict=False)]
-        re_ref.append(_il_row(d["name"], d["label"], sdof, exact,
-                              _sub(rs["sdof_transmissibility_10_175_db"], s["sdof_transmissibility_10_175_db"]),
-                              _sub(rs["integrated_force_10_175_db"], s["integrated_force_10_175_db"])))
+            exact = [
+                _sub(a, b) for a, b in zip(rs["integrated_force_exact_octave_db"], s["integrated_force_exact_octave_db"], strict=False)
+            ]
+        re_ref.append(
+            _il_row(
+                d["name"],
+                d["label"],
+                sdof,
+                exact,
+                _sub(rs["sdof_transmissibility_10_175_db"], s["sdof_transmissibility_10_175_db"]),
+                _sub(rs["integrated_force_10_175_db"], s["integrated_force_10_175_db"]),
+            )
+        )
     # spectral differences, when every design is on the same grid
     f_ref = ref["spectra"]["frequency_hz"]
     spectra = None
@@ -173,7 +211,10 @@ def _insertion_loss(designs: list[dict[str, Any]], ref_name: str) -> dict[str, A
             sd = [a - b for a, b in zip(ref["spectra"]["sdof_transmissibility_db"], d["spectra"]["sdof_transmissibility_db"], strict=False)]
             ex = None
             if ref["spectra"]["integrated_force_exact_db"] is not None and d["spectra"]["integrated_force_exact_db"] is not None:
-                ex = [a - b for a, b in zip(ref["spectra"]["integrated_force_exact_db"], d["spectra"]["integrated_force_exact_db"], strict=False)]
+                ex = [
+                    a - b
+                    for a, b in zip(ref["spectra"]["integrated_force_exact_db"], d["spectra"]["integrated_force_exact_db"], strict=False)
+                ]
             rows.append({"name": d["name"], "label": d["label"], "sdof_db": sd, "exact_db": ex})
         spectra = {"frequency_hz": f_ref, "re_reference": rows}
     return {
@@ -181,9 +222,9 @@ def _insertion_loss(designs: list[dict[str, Any]], ref_name: str) -> dict[str, A
         "reference_label": ref["label"],
         "definition": {
             "exact": "IL_AB = 10 log10(Pi_F,A / Pi_F,B): difference of the band-averaged integrated floor-force spectra "
-                     "10 log10(Pi_F/S_q) of designs A and B (exact model)",
+            "10 log10(Pi_F/S_q) of designs A and B (exact model)",
             "sdof": "IL_AB = 20 log10(T_F,A / T_F,B): difference of the band levels 10 log10 mean(T_F^2) of the SDOF model "
-                    "(eq. 2.47/2.49) of designs A and B",
+            "(eq. 2.47/2.49) of designs A and B",
             "re_rigid": "A = the same rail and fasteners on a rigid floor (exact model) or T_F = 1 (SDOF)",
             "sign": "positive: B transmits less force than A; sdof_minus_exact > 0: the SDOF model overestimates the benefit",
         },
@@ -214,19 +255,28 @@ def compute(cmp: Any, scenario_text: str) -> ComparisonResults:
     conclusion = prose_conclusion(designs, ranking, il)
     for d in designs:
         d.pop("_octaves")
-    results = ComparisonResults.model_validate({
-        "schema_version": RESULTS_SCHEMA_VERSION,
-        "kind": "comparison",
-        "scenario": {"name": cmp.name, "title": cmp.title, "sha256": sha256_text(scenario_text)},
-        "software": {"version": reportgen.__version__, "versions": software_versions()},
-        "frequency": (None if cmp.frequency is None else
-                      {"min_hz": cmp.frequency.min.si, "max_hz": cmp.frequency.max.si,
-                       "points": cmp.frequency.points, "spacing": cmp.frequency.spacing}),
-        "reference": cmp.reference_name,
-        "designs": designs,
-        "ranking": ranking,
-        "insertion_loss": il,
-        "conclusion": conclusion,
-    })
+    results = ComparisonResults.model_validate(
+        {
+            "schema_version": RESULTS_SCHEMA_VERSION,
+            "kind": "comparison",
+            "scenario": {"name": cmp.name, "title": cmp.title, "sha256": sha256_text(scenario_text)},
+            "software": {"version": reportgen.__version__, "versions": software_versions()},
+            "frequency": (
+                None
+                if cmp.frequency is None
+                else {
+                    "min_hz": cmp.frequency.min.si,
+                    "max_hz": cmp.frequency.max.si,
+                    "points": cmp.frequency.points,
+                    "spacing": cmp.frequency.spacing,
+                }
+            ),
+            "reference": cmp.reference_name,
+            "designs": designs,
+            "ranking": ranking,
+            "insertion_loss": il,
+            "conclusion": conclusion,
+        }
+    )
     results._design_results = full
     return results

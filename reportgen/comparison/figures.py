@@ -35,10 +35,13 @@ def _slug(name: str) -> str:
 
 def sdof_overlay(r: dict) -> Figure:
     ds = r["designs"]
-    fig = Figure(id="cmp-sdof-transmissibility", title="SDOF force transmissibility of every design",
-                 caption="20 log10 T_F of the single-degree-of-freedom model of each design (eq. 2.47/2.49, the design's "
-                         "own damping). Designs with equal mass per area, support stiffness and damping have identical curves "
-                         "(drawn wide to narrow so that coinciding curves stay visible).")
+    fig = Figure(
+        id="cmp-sdof-transmissibility",
+        title="SDOF force transmissibility of every design",
+        caption="20 log10 T_F of the single-degree-of-freedom model of each design (eq. 2.47/2.49, the design's "
+        "own damping). Designs with equal mass per area, support stiffness and damping have identical curves "
+        "(drawn wide to narrow so that coinciding curves stay visible).",
+    )
 
     def draw(f, ax):
         for i, d in enumerate(ds):
@@ -55,8 +58,10 @@ def sdof_overlay(r: dict) -> Figure:
     fig.svg = figmod.render(fig.id, draw)
     fig.columns = []
     for d in ds:
-        fig.columns += [Series(f"{d['name']}_frequency_hz", d["spectra"]["frequency_hz"]),
-                        Series(f"{d['name']}_sdof_transmissibility_db", d["spectra"]["sdof_transmissibility_db"])]
+        fig.columns += [
+            Series(f"{d['name']}_frequency_hz", d["spectra"]["frequency_hz"]),
+            Series(f"{d['name']}_sdof_transmissibility_db", d["spectra"]["sdof_transmissibility_db"]),
+        ]
     return fig
 
 
@@ -64,10 +69,13 @@ def exact_overlay(r: dict) -> Figure | None:
     ds = [(i, d) for i, d in enumerate(r["designs"]) if d["spectra"]["integrated_force_exact_db"] is not None]
     if not ds:
         return None
-    fig = Figure(id="cmp-exact-pi-f", title="Exact integrated floor-force spectrum of the designs with a rail",
-                 caption="Π_F/S_q of the exact model (all cross-modes, eq. 2.26–2.28) for every design that has a rail; "
-                         "designs without a rail have no exact model and are not shown. Shaded: the 10–175 Hz range of the "
-                         "band-weighted ranking (§2.11).")
+    fig = Figure(
+        id="cmp-exact-pi-f",
+        title="Exact integrated floor-force spectrum of the designs with a rail",
+        caption="Π_F/S_q of the exact model (all cross-modes, eq. 2.26–2.28) for every design that has a rail; "
+        "designs without a rail have no exact model and are not shown. Shaded: the 10–175 Hz range of the "
+        "band-weighted ranking (§2.11).",
+    )
 
     def draw(f, ax):
         lo = []
@@ -85,8 +93,10 @@ def exact_overlay(r: dict) -> Figure | None:
     fig.svg = figmod.render(fig.id, draw)
     fig.columns = []
     for _, d in ds:
-        fig.columns += [Series(f"{d['name']}_frequency_hz", d["spectra"]["frequency_hz"]),
-                        Series(f"{d['name']}_integrated_force_exact_db", d["spectra"]["integrated_force_exact_db"])]
+        fig.columns += [
+            Series(f"{d['name']}_frequency_hz", d["spectra"]["frequency_hz"]),
+            Series(f"{d['name']}_integrated_force_exact_db", d["spectra"]["integrated_force_exact_db"]),
+        ]
     return fig
 
 
@@ -95,9 +105,12 @@ def per_mode_overlay(r: dict) -> Figure | None:
     if not ds:
         return None
     roles = ["translation", "rocking"]
-    fig = Figure(id="cmp-per-mode", title="Translation and rocking contributions of each design",
-                 caption="Π_Fn/S_q of the first two cross-modes of the exact model (eq. 2.27): the translation mode (left; "
-                         "the 1975 n = 1) and the rocking mode driven by the off-centre rail (right; not in the 1975 mode set).")
+    fig = Figure(
+        id="cmp-per-mode",
+        title="Translation and rocking contributions of each design",
+        caption="Π_Fn/S_q of the first two cross-modes of the exact model (eq. 2.27): the translation mode (left; "
+        "the 1975 n = 1) and the rocking mode driven by the off-centre rail (right; not in the 1975 mode set).",
+    )
 
     def draw(f, axes):
         lows = []
@@ -127,23 +140,43 @@ def insertion_loss_figure(r: dict) -> Figure:
     il = r["insertion_loss"]
     bands = il["bands_nominal_hz"]
     idx = {d["name"]: i for i, d in enumerate(r["designs"])}
-    fig = Figure(id="cmp-insertion-loss", title="Octave-band insertion loss: SDOF model against the exact model",
-                 caption=("Left: insertion loss re rigid mounting of each design, SDOF −20 log10 T_F (dashed, open markers) "
-                          "and exact 10 log10(Π_F,rigid/Π_F) (solid, filled). Right: insertion loss of each design re "
-                          f"{il['reference_label']}, IL = L_ref − L_design of the same metric (SDOF dashed, exact solid). "
-                          "Where a dashed line lies above its solid line the SDOF model overestimates the benefit. SDOF curves of designs "
-                          "with the same mass per area, support stiffness and damping coincide (the last one drawn is visible)."))
+    fig = Figure(
+        id="cmp-insertion-loss",
+        title="Octave-band insertion loss: SDOF model against the exact model",
+        caption=(
+            "Left: insertion loss re rigid mounting of each design, SDOF −20 log10 T_F (dashed, open markers) "
+            "and exact 10 log10(Π_F,rigid/Π_F) (solid, filled). Right: insertion loss of each design re "
+            f"{il['reference_label']}, IL = L_ref − L_design of the same metric (SDOF dashed, exact solid). "
+            "Where a dashed line lies above its solid line the SDOF model overestimates the benefit. SDOF curves of designs "
+            "with the same mass per area, support stiffness and damping coincide (the last one drawn is visible)."
+        ),
+    )
 
     def draw(f, axes):
         for ax, rows in zip(axes, (il["re_rigid"], il["re_reference"]), strict=False):
             for row in rows:
                 st = _style(idx[row["name"]])
                 c = st["color"]
-                ax.semilogx(bands, [v if v is not None else float("nan") for v in row["sdof_db"]], "--o", color=c,
-                            mfc="white", ms=4, lw=1.0, label=f"{row['label']} SDOF")
+                ax.semilogx(
+                    bands,
+                    [v if v is not None else float("nan") for v in row["sdof_db"]],
+                    "--o",
+                    color=c,
+                    mfc="white",
+                    ms=4,
+                    lw=1.0,
+                    label=f"{row['label']} SDOF",
+                )
                 if row["exact_db"] is not None:
-                    ax.semilogx(bands, [v if v is not None else float("nan") for v in row["exact_db"]], "-o", color=c,
-                                ms=4, lw=1.5, label=f"{row['label']} exact")
+                    ax.semilogx(
+                        bands,
+                        [v if v is not None else float("nan") for v in row["exact_db"]],
+                        "-o",
+                        color=c,
+                        ms=4,
+                        lw=1.5,
+                        label=f"{row['label']} exact",
+                    )
             ax.axhline(0.0, color="k", lw=0.6)
             ax.set_xticks(bands, [f"{b:g}" for b in bands])
             ax.minorticks_off()
@@ -165,8 +198,7 @@ def insertion_loss_figure(r: dict) -> Figure:
 
 
 #: The comparison report's figure registry: (slot, builder) in report order.
-REGISTRY = [("spectra", sdof_overlay), ("spectra", exact_overlay), ("spectra", per_mode_overlay),
-            ("insertion-loss", insertion_loss_figure)]
+REGISTRY = [("spectra", sdof_overlay), ("spectra", exact_overlay), ("spectra", per_mode_overlay), ("insertion-loss", insertion_loss_figure)]
 SLOTS = list(dict.fromkeys(slot for slot, _ in REGISTRY))
 
 

@@ -32,9 +32,11 @@ def _ranking_sentences(exact: list[dict[str, Any]], sdof_only: list[dict[str, An
     if exact:
         best = exact[0]
         others = [f"{r['label']} (+{fmt_db(r['above_best_db'])} dB)" for r in exact[1:]]
-        s = (f"By the band-weighted exact integrated floor-force spectrum Π_F/S_q over {lo:g}–{hi:g} Hz (§2.11), "
-             f"{best['label']} transmits least force to the tunnel floor ({fmt_db(best['value_db'])} dB re 1 m⁻²)")
-        s += (f"; then {join(others)}." if others else ".")
+        s = (
+            f"By the band-weighted exact integrated floor-force spectrum Π_F/S_q over {lo:g}–{hi:g} Hz (§2.11), "
+            f"{best['label']} transmits least force to the tunnel floor ({fmt_db(best['value_db'])} dB re 1 m⁻²)"
+        )
+        s += f"; then {join(others)}." if others else "."
         out.append(s)
     else:
         out.append("No design has a rail, so none has the exact model; all are ranked by the SDOF model only.")
@@ -42,23 +44,28 @@ def _ranking_sentences(exact: list[dict[str, Any]], sdof_only: list[dict[str, An
         names = join([r["label"] for r in sdof_only])
         vals = join([f"{fmt_db(r['value_db'])} dB" for r in sdof_only])
         one = len(sdof_only) == 1
-        out.append(f"{names} {'has' if one else 'have'} no exact model (no rail is given) and "
-                   f"{'is' if one else 'are'} ranked by the SDOF model only "
-                   f"(band-weighted 10 log10 T_F² over {lo:g}–{hi:g} Hz: {vals}), which cannot be compared with Π_F.")
+        out.append(
+            f"{names} {'has' if one else 'have'} no exact model (no rail is given) and "
+            f"{'is' if one else 'are'} ranked by the SDOF model only "
+            f"(band-weighted 10 log10 T_F² over {lo:g}–{hi:g} Hz: {vals}), which cannot be compared with Π_F."
+        )
     return out
 
 
 def _sdof_sentence(designs: list[dict[str, Any]], has_exact: bool) -> list[str]:
-    sd = [(d["summary"]["sdof_transmissibility_10_175_db"], d) for d in designs
-          if d["summary"]["sdof_transmissibility_10_175_db"] is not None]
+    sd = [
+        (d["summary"]["sdof_transmissibility_10_175_db"], d) for d in designs if d["summary"]["sdof_transmissibility_10_175_db"] is not None
+    ]
     if len(sd) < 2:
         return []
     vals = [v for v, _ in sd]
     if max(vals) - min(vals) < SAME_DB:
         which = "both designs" if len(sd) == 2 else f"all {len(sd)} designs"
         tail = "; only the exact model separates them." if has_exact else "."
-        return [f"The SDOF model gives the same band-weighted transmissibility ({fmt_db(vals[0])} dB) for "
-                f"{which}, so it cannot tell them apart{tail}"]
+        return [
+            f"The SDOF model gives the same band-weighted transmissibility ({fmt_db(vals[0])} dB) for "
+            f"{which}, so it cannot tell them apart{tail}"
+        ]
     order = sorted(sd, key=lambda t: (t[0], t[1]["name"]))
     return ["By the SDOF model alone the order is " + join([f"{d['label']} ({fmt_db(v)} dB)" for v, d in order]) + "."]
 
@@ -74,12 +81,18 @@ def _overestimate_sentence(il: dict[str, Any]) -> list[str]:
             continue
         v, b = max(pairs)
         word = "overestimates" if v > 0 else "underestimates"
-        over.append(f"{row['label']} by up to {fmt_db(abs(v))} dB ({fmt_band(b)} octave)" if v > 0 else
-                    f"{row['label']} ({word} in every band, least by {fmt_db(abs(v))} dB at {fmt_band(b)})")
+        over.append(
+            f"{row['label']} by up to {fmt_db(abs(v))} dB ({fmt_band(b)} octave)"
+            if v > 0
+            else f"{row['label']} ({word} in every band, least by {fmt_db(abs(v))} dB at {fmt_band(b)})"
+        )
     if not over:
         return []
-    return ["Against rigid mounting, the SDOF model overestimates the insertion loss of " + join(over)
-            + " compared with the exact model (§2.9: the simple model can overestimate the performance by over 10 dB)."]
+    return [
+        "Against rigid mounting, the SDOF model overestimates the insertion loss of "
+        + join(over)
+        + " compared with the exact model (§2.9: the simple model can overestimate the performance by over 10 dB)."
+    ]
 
 
 def _check_sentences(designs: list[dict[str, Any]], exact: list[dict[str, Any]]) -> list[str]:
@@ -88,8 +101,11 @@ def _check_sentences(designs: list[dict[str, Any]], exact: list[dict[str, Any]])
     for d in designs:
         failed = [c for c in d["checks"] if not c["passed"]]
         if failed:
-            failing.append(f"{d['label']} fails {len(failed)} of {len(d['checks'])} checks: "
-                           + "; ".join(f"{c['title']} ({c['reason']})" for c in failed) + ".")
+            failing.append(
+                f"{d['label']} fails {len(failed)} of {len(d['checks'])} checks: "
+                + "; ".join(f"{c['title']} ({c['reason']})" for c in failed)
+                + "."
+            )
         else:
             n = len(d["checks"])
             passing.append(f"{d['label']} ({n} check{'s' if n != 1 else ''})")
@@ -104,8 +120,10 @@ def _check_sentences(designs: list[dict[str, Any]], exact: list[dict[str, Any]])
         if any(not c["passed"] for c in best["checks"]):
             ok = [r for r in exact if all(c["passed"] for c in by_name[r["name"]]["checks"])]
             if ok:
-                out.append(f"The lowest-force design, {best['label']}, fails a check; the lowest-force design that passes "
-                           f"all its checks is {ok[0]['label']} (+{fmt_db(ok[0]['above_best_db'])} dB).")
+                out.append(
+                    f"The lowest-force design, {best['label']}, fails a check; the lowest-force design that passes "
+                    f"all its checks is {ok[0]['label']} (+{fmt_db(ok[0]['above_best_db'])} dB)."
+                )
             else:
                 out.append("Every design with the exact model fails at least one check.")
     return out
@@ -117,5 +135,9 @@ def conclusion(designs: list[dict[str, Any]], ranking: list[dict[str, Any]], il:
     lo, hi = il["weighted_range_hz"]
     exact = [r for r in ranking if r["basis"] == "exact"]
     sdof_only = [r for r in ranking if r["basis"] == "sdof"]
-    return (_ranking_sentences(exact, sdof_only, lo, hi) + _sdof_sentence(designs, bool(exact))
-            + _overestimate_sentence(il) + _check_sentences(designs, exact))
+    return (
+        _ranking_sentences(exact, sdof_only, lo, hi)
+        + _sdof_sentence(designs, bool(exact))
+        + _overestimate_sentence(il)
+        + _check_sentences(designs, exact)
+    )

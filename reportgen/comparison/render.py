@@ -38,40 +38,97 @@ def sections() -> list[dict[str, str]]:
     return [{"id": i, "title": t, "number": str(n)} for n, (i, t) in enumerate(SECTIONS, start=1)]
 
 
+#: Scalar rows of the summary table: key, label, unit, source, summary field, format.
+_SCALAR_ROWS_HEAD = [
+    ("resonance_hz", "Rigid-body resonance f_os", "Hz", "eq. 2.5b", "resonance_hz", "hz"),
+    ("sdof_peak_db", "Peak SDOF amplification 20 log T_F", "dB", "eq. 2.47/2.49", "sdof_peak_transmissibility_db", "db"),
+]
+_SCALAR_ROWS_TAIL = [
+    ("pi_f_10_175_db", "Exact 10 log Π_F/S_q, band-weighted 10–175 Hz", "dB re 1 m⁻²", "§2.11", "integrated_force_10_175_db", "db"),
+    ("sdof_t_10_175_db", "SDOF 10 log T_F², band-weighted 10–175 Hz", "dB", "eq. 2.47/2.49", "sdof_transmissibility_10_175_db", "db"),
+    ("il_exact_10_175_db", "Exact insertion loss re rigid mounting, 10–175 Hz", "dB", "§2.11", "insertion_loss_exact_10_175_db", "db"),
+]
+#: Rows shown in display units: key, label, unit, source, summary field (SI), factor to the unit.
+_SCALED_ROWS = [
+    ("rail_deflection_mm", "Maximum static rail deflection", "mm", "§4", "max_rail_deflection_m", 1000.0),
+    ("rail_stress_mpa", "Maximum rail bending stress", "MPa", "§4", "max_rail_stress_pa", 1e-6),
+]
+
+
+def _row(key: str, label: str, unit: str, source: str, values: list[Any], fmt: str) -> dict[str, Any]:
+    return {"key": key, "label": label, "unit": unit, "source": source, "values": values, "fmt": fmt}
+
+
+def _octave_rows(s: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """One row per octave band: the SDOF transmissibility, then the exact Π_F/S_q."""
+    bands_hz = s[0]["bands_nominal_hz"]
+    rows = [
+        _row(
+            f"sdof_t_{b:g}_db",
+            f"SDOF 20 log T_F, {b:g} Hz octave",
+            "dB",
+            "eq. 2.47/2.49",
+            [x["sdof_transmissibility_octave_db"][j] for x in s],
+            "db",
+        )
+        for j, b in enumerate(bands_hz)
+    ]
+    rows += [
+        _row(
+            f"pi_f_{b:g}_db",
+            f"Exact 10 log Π_F/S_q, {b:g} Hz octave",
+            "dB re 1 m⁻²",
+            "eq. 2.26–2.28",
+            [None if x["integrated_force_exact_octave_db"] is None else x["integrated_force_exact_octave_db"][j] for x in s],
+            "db",
+        )
+        for j, b in enumerate(bands_hz)
+    ]
+    return rows
+
+
+def _text_rows(ds: list[dict[str, Any]], s: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Coincidence, checks passed and checks failed, as text per design."""
+    coincidence = [
+        (", ".join(f"{c:.1f}" for c in x["coincidence_in_range_hz"]) or "none") if x["coincidence_modelled"] else "not modelled" for x in s
+    ]
+    return [
+        _row("coincidence_hz", "Rail/slab coincidence in range", "Hz", "§2.6.1", coincidence, "text"),
+        _row("checks", "Design checks passed", "", "§4", [f"{x['checks_passed']} of {x['checks_total']}" for x in s], "text"),
+        _row(
+            "failed_checks",
+            "Checks failed",
+            "",
+            "",
+            [", ".join(c.replace("_", " ") for c in d["metrics"]["failed_checks"]) or "none" for d in ds],
+            "text",
+        ),
+    ]
+
+
 def summary_rows(r: dict) -> list[dict[str, Any]]:
     """Rows of the summary table (label, unit, source, one value per design): presentation
     of the computed results only, shared by the HTML table and data/summary.csv."""
     ds = r["designs"]
     s = [d["summary"] for d in ds]
-    rows = [
-        ("resonance_hz", "Rigid-body resonance f_os", "Hz", "eq. 2.5b", [x["resonance_hz"] for x in s], "hz"),
-        ("sdof_peak_db", "Peak SDOF amplification 20 log T_F", "dB", "eq. 2.47/2.49", [x["sdof_peak_transmissibility_db"] for x in s], "db"),
-    ]
-    for j, b in enumerate(s[0]["bands_nominal_hz"]):
-        rows.append((f"sdof_t_{b:g}_db", f"SDOF 20 log T_F, {b:g} Hz octave", "dB", "eq. 2.47/2.49",
-                     [x["sdof_transmissibility_octave_db"][j] for x in s], "db"))
-    for j, b in enumerate(s[0]["bands_nominal_hz"]):
-        rows.append((f"pi_f_{b:g}_db", f"Exact 10 log Π_F/S_q, {b:g} Hz octave", "dB re 1 m⁻²", "eq. 2.26–2.28",
-                     [None if x["integrated_force_exact_octave_db"] is None else x["integrated_force_exact_octave_db"][j] for x in s], "db"))
+    rows = [_row(k, lab, u, src, [x[field] for x in s], fmt) for k, lab, u, src, field, fmt in _SCALAR_ROWS_HEAD]
+    rows += _octave_rows(s)
+    rows += [_row(k, lab, u, src, [x[field] for x in s], fmt) for k, lab, u, src, field, fmt in _SCALAR_ROWS_TAIL]
     rows += [
-        ("pi_f_10_175_db", "Exact 10 log Π_F/S_q, band-weighted 10–175 Hz", "dB re 1 m⁻²", "§2.11", [x["integrated_force_10_175_db"] for x in s], "db"),
-        ("sdof_t_10_175_db", "SDOF 10 log T_F², band-weighted 10–175 Hz", "dB", "eq. 2.47/2.49", [x["sdof_transmissibility_10_175_db"] for x in s], "db"),
-        ("il_exact_10_175_db", "Exact insertion loss re rigid mounting, 10–175 Hz", "dB", "§2.11", [x["insertion_loss_exact_10_175_db"] for x in s], "db"),
-        ("rail_deflection_mm", "Maximum static rail deflection", "mm", "§4",
-         [None if x["max_rail_deflection_m"] is None else 1000.0 * x["max_rail_deflection_m"] for x in s], "num"),
-        ("rail_stress_mpa", "Maximum rail bending stress", "MPa", "§4",
-         [None if x["max_rail_stress_pa"] is None else 1e-6 * x["max_rail_stress_pa"] for x in s], "num"),
-        ("mass_per_length_kg_per_m", "Mass per unit length of slab or ties", "kg/m", "ρ_s L", [x["mass_per_length_kg_per_m"] for x in s], "num"),
+        _row(k, lab, u, src, [None if x[field] is None else factor * x[field] for x in s], "num")
+        for k, lab, u, src, field, factor in _SCALED_ROWS
     ]
-    out = [{"key": k, "label": lab, "unit": u, "source": src, "values": v, "fmt": fmt} for k, lab, u, src, v, fmt in rows]
-    out.append({"key": "coincidence_hz", "label": "Rail/slab coincidence in range", "unit": "Hz", "source": "§2.6.1",
-                "values": [(", ".join(f"{c:.1f}" for c in x["coincidence_in_range_hz"]) or "none") if x["coincidence_modelled"]
-                           else "not modelled" for x in s], "fmt": "text"})
-    out.append({"key": "checks", "label": "Design checks passed", "unit": "", "source": "§4",
-                "values": [f"{x['checks_passed']} of {x['checks_total']}" for x in s], "fmt": "text"})
-    out.append({"key": "failed_checks", "label": "Checks failed", "unit": "", "source": "",
-                "values": [", ".join(c.replace("_", " ") for c in d["metrics"]["failed_checks"]) or "none" for d in ds], "fmt": "text"})
-    return out
+    rows.append(
+        _row(
+            "mass_per_length_kg_per_m",
+            "Mass per unit length of slab or ties",
+            "kg/m",
+            "ρ_s L",
+            [x["mass_per_length_kg_per_m"] for x in s],
+            "num",
+        )
+    )
+    return rows + _text_rows(ds, s)
 
 
 def summary_csv(r: dict) -> str:
@@ -96,24 +153,35 @@ def insertion_loss_csv(r: dict) -> str:
 def comparison_view(cmp, r: dict, figs: list | None = None) -> dict[str, Any]:
     """The comparison report's view (reportgen.report.view), with its figures by slot."""
     by_name = {d["name"]: d for d in r["designs"]}
-    return {"head": view.head(cmp, kind="comparison", title_suffix="floating-track comparison report",
-                              kicker="comparison report"),
-            "figures": by_slot(figs or [], cfig.SLOTS),
-            "ranking": [{**k, "design": by_name[k["name"]]} for k in r["ranking"]],
-            "designs": [{**d, "sha256_short": d["sha256"][:16]} for d in r["designs"]],
-            "il_colspan": len(r["insertion_loss"]["bands_nominal_hz"]) + 1}
+    return {
+        "head": view.head(cmp, kind="comparison", title_suffix="floating-track comparison report", kicker="comparison report"),
+        "figures": by_slot(figs or [], cfig.SLOTS),
+        "ranking": [{**k, "design": by_name[k["name"]]} for k in r["ranking"]],
+        "designs": [{**d, "sha256_short": d["sha256"][:16]} for d in r["designs"]],
+        "il_colspan": len(r["insertion_loss"]["bands_nominal_hz"]) + 1,
+    }
 
 
 def render_html(cmp, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
     css = pipeline.stylesheet(cmp.report.paper, for_pdf=for_pdf, extra=["comparison/comparison.css"])
-    return pipeline.template_env().get_template("comparison/report.html.j2").render(
-        r=r, v=comparison_view(cmp, r, figs), figure_list=figs, sections=sections(),
-        rows=summary_rows(r), css=css, for_pdf=for_pdf, date=pipeline.report_date(cmp), scenario_text=scenario_text,
+    return (
+        pipeline.template_env()
+        .get_template("comparison/report.html.j2")
+        .render(
+            r=r,
+            v=comparison_view(cmp, r, figs),
+            figure_list=figs,
+            sections=sections(),
+            rows=summary_rows(r),
+            css=css,
+            for_pdf=for_pdf,
+            date=pipeline.report_date(cmp),
+            scenario_text=scenario_text,
+        )
     )
 
 
-def render_comparison(cmp, results: dict, scenario_text: str, out: Path,
-                      design_results: dict[str, str] | None = None) -> dict[str, Any]:
+def render_comparison(cmp, results: dict, scenario_text: str, out: Path, design_results: dict[str, str] | None = None) -> dict[str, Any]:
     """Render every output of the comparison into ``out`` atomically. Returns a summary.
 
     ``design_results``: design name -> the text of its complete ``results.json``, written
@@ -122,5 +190,12 @@ def render_comparison(cmp, results: dict, scenario_text: str, out: Path,
     data = {"summary.csv": summary_csv(results), "insertion_loss.csv": insertion_loss_csv(results)}
     copies = {f"designs/{d.scenario.name}.yaml": d.text for d in cmp.loaded}
     copies.update({f"designs/{name}/results.json": text for name, text in (design_results or {}).items()})
-    return pipeline.publish(out, render_html=lambda for_pdf: render_html(cmp, results, figs, scenario_text, for_pdf=for_pdf),
-                            figures=figs, results=results, scenario_text=scenario_text, data=data, copies=copies)
+    return pipeline.publish(
+        out,
+        render_html=lambda for_pdf: render_html(cmp, results, figs, scenario_text, for_pdf=for_pdf),
+        figures=figs,
+        results=results,
+        scenario_text=scenario_text,
+        data=data,
+        copies=copies,
+    )

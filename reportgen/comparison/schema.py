@@ -53,12 +53,14 @@ class Comparison(scn.StrictModel):
     title: str = Field(min_length=1, max_length=200)
     description: str = ""
     designs: list[Annotated[DesignRef, BeforeValidator(_ref)]] = Field(
-        min_length=2, max_length=8,
-        description="design scenario files (a path, or a mapping with file and label), relative to this file")
+        min_length=2, max_length=8, description="design scenario files (a path, or a mapping with file and label), relative to this file"
+    )
     reference: str | None = Field(
-        default=None, description="name of the design that insertion-loss differences refer to; default the first design")
+        default=None, description="name of the design that insertion-loss differences refer to; default the first design"
+    )
     frequency: FrequencyGrid | None = Field(
-        default=None, description="frequency grid for every design (overrides each design's own frequency block)")
+        default=None, description="frequency grid for every design (overrides each design's own frequency block)"
+    )
     report: ReportOptions = Field(default_factory=ReportOptions)
 
     _loaded: list[LoadedDesign] = PrivateAttr(default_factory=list)
@@ -95,8 +97,9 @@ def after_load(model: Comparison, base_dir: Path, located: Any, file: str) -> No
         path = _display_path(file, base_dir, ref.file)
         p = Path(path)
         if not p.exists():
-            raise ScenarioError(file, line, col, path_txt,
-                                f"design scenario file not found: {ref.file!r} (paths are relative to the comparison file)")
+            raise ScenarioError(
+                file, line, col, path_txt, f"design scenario file not found: {ref.file!r} (paths are relative to the comparison file)"
+            )
         if not p.is_file():
             raise ScenarioError(file, line, col, path_txt, f"expected a design scenario file, got a directory {ref.file!r}")
         # a referenced comparison would recurse; look at its kind before loading it
@@ -109,8 +112,9 @@ def after_load(model: Comparison, base_dir: Path, located: Any, file: str) -> No
             raise ScenarioError(file, line, col, path_txt, f"expected a design scenario (kind: design), got kind {kind!r} in {ref.file!r}")
         sc, text = scn.load(path)
         if sc.name in seen:
-            raise ScenarioError(file, line, col, path_txt,
-                                f"duplicate design name {sc.name!r} (also designs[{seen[sc.name]}]); design names must be unique")
+            raise ScenarioError(
+                file, line, col, path_txt, f"duplicate design name {sc.name!r} (also designs[{seen[sc.name]}]); design names must be unique"
+            )
         seen[sc.name] = i
         loaded.append(LoadedDesign(index=i, file=ref.file, path=path, label=ref.label or sc.name, scenario=sc, text=text))
     labels = [d.label for d in loaded]
@@ -125,7 +129,11 @@ def after_load(model: Comparison, base_dir: Path, located: Any, file: str) -> No
     grid: Any = model.frequency
     if grid is not None and not (grid.min.si <= 10.0 and grid.max.si >= 175.0):
         line, col = located.lookup(("frequency",))
-        raise ScenarioError(file, line, col, "frequency",
-                            "expected a grid covering 10-175 Hz (the band-weighted comparison of §2.11), "
-                            f"got {grid.min.given} to {grid.max.given}")
+        raise ScenarioError(
+            file,
+            line,
+            col,
+            "frequency",
+            f"expected a grid covering 10-175 Hz (the band-weighted comparison of §2.11), got {grid.min.given} to {grid.max.given}",
+        )
     model._loaded = loaded

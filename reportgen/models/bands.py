@@ -70,7 +70,7 @@ __all__ = [
 ]
 
 #: Base-10 octave frequency ratio :math:`G = 10^{3/10}` [-], IEC 61260-1:2014, 5.2.
-OCTAVE_RATIO = 10.0 ** 0.3
+OCTAVE_RATIO = 10.0**0.3
 
 #: Reference frequency :math:`f_r` [Hz], IEC 61260-1:2014, 5.3.
 REFERENCE_FREQUENCY = 1000.0
@@ -114,7 +114,7 @@ def _check_fraction(fraction: int) -> None:
         raise ValueError(f"fraction must be 1 (octave) or 3 (one-third octave), got {fraction!r}")
 
 
-def exact_midband_frequency(x: FloatOrArray, fraction: int=3) -> FloatArray:
+def exact_midband_frequency(x: FloatOrArray, fraction: int = 3) -> FloatArray:
     r"""Exact mid-band frequency, IEC 61260-1:2014 eq. 2 (base 10, *b* odd).
 
     :math:`f_m = 1000\,G^{x/b}` with :math:`G = 10^{3/10}`.
@@ -147,7 +147,7 @@ def exact_midband_frequency(x: FloatOrArray, fraction: int=3) -> FloatArray:
     return 10.0 ** (3.0 + 3.0 * x / (10.0 * fraction))
 
 
-def band_edges(center_hz: ArrayLike, fraction: int=3) -> tuple[FloatArray, FloatArray]:
+def band_edges(center_hz: ArrayLike, fraction: int = 3) -> tuple[FloatArray, FloatArray]:
     r"""Band-edge frequencies, IEC 61260-1:2014 eq. 4 and 5.
 
     :math:`f_{1,2} = f_m G^{\mp 1/(2b)}`.
@@ -176,7 +176,7 @@ def band_edges(center_hz: ArrayLike, fraction: int=3) -> tuple[FloatArray, Float
     return fm / half, fm * half
 
 
-def band_index(frequency_hz: ArrayLike, fraction: int=3) -> NDArray[np.int_] | int:
+def band_index(frequency_hz: ArrayLike, fraction: int = 3) -> NDArray[np.int_] | int:
     r"""Band number *x* of the band whose mid-band frequency is nearest ``frequency_hz``.
 
     Inverse of :func:`exact_midband_frequency`,
@@ -206,7 +206,7 @@ def band_index(frequency_hz: ArrayLike, fraction: int=3) -> NDArray[np.int_] | i
     return x if x.ndim else int(x)
 
 
-def nominal_midband_frequency(x: ArrayLike, fraction: int=3) -> FloatArray | float:
+def nominal_midband_frequency(x: ArrayLike, fraction: int = 3) -> FloatArray | float:
     r"""Nominal mid-band frequency (label), IEC 61260-1:2014 Annex E.
 
     The one-third-octave band *x* is labelled by the R10 preferred number
@@ -243,7 +243,7 @@ def nominal_midband_frequency(x: ArrayLike, fraction: int=3) -> FloatArray | flo
     return val if val.ndim else float(val)
 
 
-def fractional_octave_bands(f_low_hz: ArrayLike, f_high_hz: ArrayLike, fraction: int=3) -> Bands:
+def fractional_octave_bands(f_low_hz: ArrayLike, f_high_hz: ArrayLike, fraction: int = 3) -> Bands:
     r"""Bands covering a nominal range, e.g. the one-third octaves 0.63 to 1600 Hz.
 
     All bands with band number from ``band_index(f_low_hz)`` to
@@ -312,7 +312,9 @@ def constant_width_bands(f_start_hz: float, f_stop_hz: float, width_hz: float) -
     return Bands(i, c.copy(), c, lo, hi)
 
 
-def _power_law_partial(fa: FloatOrArray, sa: FloatOrArray, fb: FloatOrArray, sb: FloatOrArray, x: FloatOrArray, use_pl: ArrayLike) -> FloatArray:
+def _power_law_partial(
+    fa: FloatOrArray, sa: FloatOrArray, fb: FloatOrArray, sb: FloatOrArray, x: FloatOrArray, use_pl: ArrayLike
+) -> FloatArray:
     """Integral from fa to x (fa <= x <= fb) of the interpolant through (fa, sa), (fb, sb)."""
     with np.errstate(divide="ignore", invalid="ignore"):
         # linear (trapezoid) interpolant
@@ -449,7 +451,9 @@ def band_energy_average(frequency_hz: ArrayLike, transfer: ArrayLike, lower_hz: 
     return band_average(frequency_hz, t2, lower_hz, upper_hz)
 
 
-def band_energy_average_function(func: Callable[[FloatArray], ArrayLike], lower_hz: ArrayLike, upper_hz: ArrayLike, points_per_band: int=4097) -> FloatArray:
+def band_energy_average_function(
+    func: Callable[[FloatArray], ArrayLike], lower_hz: ArrayLike, upper_hz: ArrayLike, points_per_band: int = 4097
+) -> FloatArray:
     r"""Energy average of an analytic transfer function over bands.
 
     :math:`\int_{f_1}^{f_2}|T(f)|^2 df/(f_2-f_1)`, evaluated on a grid of

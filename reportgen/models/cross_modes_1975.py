@@ -192,9 +192,7 @@ def cut_on_frequency(n: ArrayLike, width: float, omega_os: float, omega_or: floa
     return np.asarray(omega_os * np.sqrt(1.0 + np.where(modes == 1, 0.0, extra)), dtype=float)
 
 
-def mode_shape_large_kx(
-    y: ArrayLike, n: ArrayLike, width: float, normalization: Literal["edge", "unit"] = "edge"
-) -> FloatArray:
+def mode_shape_large_kx(y: ArrayLike, n: ArrayLike, width: float, normalization: Literal["edge", "unit"] = "edge") -> FloatArray:
     r"""Large-:math:`k_x` limit of the slab cross-mode shape [-], eq. 2.7 of [1].
 
     :math:`\psi_n \approx -\cos(n\pi y/L)`, ``n = 2, 3, ...`` (report numbering;

@@ -134,7 +134,7 @@ ISO3095_2013_RAIL_ROUGHNESS_LIMIT = (
 _THIRD_OCTAVE_RELATIVE_WIDTH = OCTAVE_RATIO ** (1.0 / 6.0) - OCTAVE_RATIO ** (-1.0 / 6.0)
 
 
-def flat_force_psd(frequency_hz: ArrayLike, psd: float=1.0) -> FloatArray:
+def flat_force_psd(frequency_hz: ArrayLike, psd: float = 1.0) -> FloatArray:
     r"""Flat (white) force spectrum, the first excitation of §2.6.1 of [1].
 
     Parameters
@@ -321,9 +321,7 @@ def force_psd_microroughness(
     return psd_per_hz(s_omega)
 
 
-def force_psd_velocity_source(
-    frequency_hz: ArrayLike, rail_impedance: ArrayLike, speed: float, roughness_psd: ArrayLike
-) -> FloatArray:
+def force_psd_velocity_source(frequency_hz: ArrayLike, rail_impedance: ArrayLike, speed: float, roughness_psd: ArrayLike) -> FloatArray:
     r"""Velocity-source limit of eq. 2.40 (wheel mass -> infinity), eq. 2.42 of [1].
 
     :math:`S_q(\omega) \approx (\omega^2/S)\,|z_r|^2\,\Phi_r(\omega/S)`, returned
@@ -368,7 +366,9 @@ def _exact_wavelength(wavelength_m: ArrayLike) -> FloatArray:
 
 
 def roughness_psd_from_band_levels(
-    level_db: ArrayLike, wavelength_m: ArrayLike | None = None, wavenumber: ArrayLike | None = None,
+    level_db: ArrayLike,
+    wavelength_m: ArrayLike | None = None,
+    wavenumber: ArrayLike | None = None,
     exact_centres: bool = True,
 ) -> tuple[FloatArray, FloatArray]:
     r"""Wavenumber PSD from one-third-octave roughness levels [m^2/(rad/m)].
@@ -420,7 +420,9 @@ def roughness_psd_from_band_levels(
     return k, ms / (k * _THIRD_OCTAVE_RELATIVE_WIDTH)
 
 
-def interpolate_roughness_psd(wavenumber: ArrayLike, table_wavenumber: ArrayLike, table_psd: ArrayLike, fill_value: float = np.nan) -> FloatArray:
+def interpolate_roughness_psd(
+    wavenumber: ArrayLike, table_wavenumber: ArrayLike, table_psd: ArrayLike, fill_value: float = np.nan
+) -> FloatArray:
     r"""Log-log interpolation of a tabulated roughness wavenumber PSD.
 
     Straight lines between the band values on log-log axes. Outside the table
@@ -485,8 +487,13 @@ def iso3095_limit_roughness_psd(wavenumber: ArrayLike, fill_value: float = np.na
 
 
 def force_psd_from_roughness_levels(
-    frequency_hz: ArrayLike, rail_impedance: ArrayLike, speed: float, level_db: ArrayLike, wavelength_m: ArrayLike,
-    wheel_mass: float = np.inf, fill_value: float = np.nan,
+    frequency_hz: ArrayLike,
+    rail_impedance: ArrayLike,
+    speed: float,
+    level_db: ArrayLike,
+    wavelength_m: ArrayLike,
+    wheel_mass: float = np.inf,
+    fill_value: float = np.nan,
 ) -> FloatArray:
     r"""Absolute contact force PSD from one-third-octave roughness levels and speed.
 

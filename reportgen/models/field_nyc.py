@@ -119,8 +119,7 @@ def _t2_solid(resonance_hz: ArrayLike, loss_factor: ArrayLike) -> Callable[[Floa
     return lambda f: transmissibility_solid(f, resonance_hz, loss_factor)
 
 
-def resonance_transmissibility(damping: float, method: str = "point", damping_type: str = "viscous",
-                               resonance_hz: float = 16.0) -> float:
+def resonance_transmissibility(damping: float, method: str = "point", damping_type: str = "viscous", resonance_hz: float = 16.0) -> float:
     r"""Transmissibility measure at resonance for a given damping.
 
     Parameters
@@ -171,8 +170,7 @@ def resonance_transmissibility(damping: float, method: str = "point", damping_ty
     return float(np.sqrt(_bands.band_energy_average_function(func, [lo], [hi])[0]))
 
 
-def resonance_insertion_loss_db(damping: float, method: str = "point", damping_type: str = "viscous",
-                                resonance_hz: float = 16.0) -> float:
+def resonance_insertion_loss_db(damping: float, method: str = "point", damping_type: str = "viscous", resonance_hz: float = 16.0) -> float:
     r"""SDOF insertion loss at resonance, :math:`IL = -20\log_{10}T` [dB].
 
     ``T`` from :func:`resonance_transmissibility` (same arguments). Negative:
@@ -198,8 +196,7 @@ def _damping_for_resonance_il(il_db: float, method: str, damping_type: str, reso
     return float(brentq(g, 1e-4, upper, xtol=1e-12, rtol=1e-12))
 
 
-def damping_ratio_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, method: str = "point",
-                                    resonance_hz: float = 16.0) -> float:
+def damping_ratio_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, method: str = "point", resonance_hz: float = 16.0) -> float:
     r"""Viscous damping ratio that reproduces a resonance insertion loss (§3.8 of [1]).
 
     Solves :math:`-20\log_{10}T(\zeta) = IL` with :func:`scipy.optimize.brentq`,
@@ -229,8 +226,7 @@ def damping_ratio_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, 
     return _damping_for_resonance_il(il_db, method, "viscous", resonance_hz, 50.0)
 
 
-def loss_factor_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, method: str = "point",
-                                  resonance_hz: float = 16.0) -> float:
+def loss_factor_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, method: str = "point", resonance_hz: float = 16.0) -> float:
     r"""Solid-damping loss factor that reproduces a resonance insertion loss.
 
     As :func:`damping_ratio_from_resonance_il` with eq. 2.47; closed form for
@@ -251,8 +247,12 @@ def loss_factor_from_resonance_il(il_db: float = MEASURED_IL_AT_RESONANCE_DB, me
 
 
 def sdof_band_insertion_loss(
-    resonance_hz: float, damping: float, damping_type: str = "viscous", f_low_hz: float = 0.63,
-    f_high_hz: float = 1600.0, band_average: bool = True,
+    resonance_hz: float,
+    damping: float,
+    damping_type: str = "viscous",
+    f_low_hz: float = 0.63,
+    f_high_hz: float = 1600.0,
+    band_average: bool = True,
 ) -> tuple[_bands.Bands, FloatArray]:
     r"""SDOF insertion loss in one-third-octave bands (default 0.63 to 1600 Hz).
 
@@ -340,9 +340,7 @@ def design_il_difference(
     return b, il_lo - il_hi
 
 
-def band_ranges_within(
-    nominal_hz: ArrayLike, values: ArrayLike, low: float = 5.0, high: float = 10.0
-) -> list[tuple[float, float]]:
+def band_ranges_within(nominal_hz: ArrayLike, values: ArrayLike, low: float = 5.0, high: float = 10.0) -> list[tuple[float, float]]:
     r"""Contiguous runs of bands whose value lies in ``[low, high]``.
 
     Parameters
@@ -412,7 +410,7 @@ def stiffness_per_length_for_resonance(mass_per_length: ArrayLike, resonance_hz:
     return cast(FloatArray, np.asarray(mass_per_length) * (2.0 * np.pi * np.asarray(resonance_hz)) ** 2)
 
 
-def slab_mass_per_length(width: ArrayLike, thickness: ArrayLike, density: FloatOrArray=CONCRETE_DENSITY) -> FloatArray:
+def slab_mass_per_length(width: ArrayLike, thickness: ArrayLike, density: FloatOrArray = CONCRETE_DENSITY) -> FloatArray:
     r"""Mass per length of a rectangular slab, :math:`m' = \rho L h` [kg/m].
 
     Parameters
@@ -492,6 +490,5 @@ def check_overall_stiffness(
         "lbf_per_in": 2.5e7 * LBF / INCH / FT,
     }[reading]
     m = float(mass_per_length_for_resonance(k, resonance_hz))
-    slabs = (float(slab_mass_per_length(width, thickness[0], density)),
-             float(slab_mass_per_length(width, thickness[1], density)))
+    slabs = (float(slab_mass_per_length(width, thickness[0], density)), float(slab_mass_per_length(width, thickness[1], density)))
     return StiffnessCheck(k, m, slabs, (m / slabs[0], m / slabs[1]), k / PAD_STIFFNESS_AT_SLAB_WEIGHT)

@@ -65,8 +65,9 @@ def passage_frequency(speed: ArrayLike, length: ArrayLike) -> FloatArray:
     return cast(FloatArray, np.asarray(speed, dtype=float) / np.asarray(length, dtype=float))
 
 
-def passage_frequencies(speed: ArrayLike, axle_spacing: ArrayLike, neighbouring_truck_distance: ArrayLike,
-                        car_length: ArrayLike) -> dict[str, FloatArray]:
+def passage_frequencies(
+    speed: ArrayLike, axle_spacing: ArrayLike, neighbouring_truck_distance: ArrayLike, car_length: ArrayLike
+) -> dict[str, FloatArray]:
     r"""The three passage frequencies identified in Fig. 3.13 of [1]_.
 
     .. math::
@@ -100,9 +101,11 @@ def passage_frequencies(speed: ArrayLike, axle_spacing: ArrayLike, neighbouring_
     >>> {k: round(float(v), 2) for k, v in f.items()}
     {'wheel': 8.6, 'near_truck_pair': 3.92, 'car': 0.98}
     """
-    return {"wheel": passage_frequency(speed, axle_spacing),
-            "near_truck_pair": passage_frequency(speed, neighbouring_truck_distance),
-            "car": passage_frequency(speed, car_length)}
+    return {
+        "wheel": passage_frequency(speed, axle_spacing),
+        "near_truck_pair": passage_frequency(speed, neighbouring_truck_distance),
+        "car": passage_frequency(speed, car_length),
+    }
 
 
 def critical_speed(frequency: ArrayLike, length: ArrayLike) -> FloatArray:
@@ -150,12 +153,13 @@ def octave_distance(frequency: ArrayLike, reference: ArrayLike) -> FloatArray:
     >>> float(octave_distance(20.0, 10.0))
     1.0
     """
-    return cast(FloatArray, np.abs(np.log2(np.asarray(frequency, dtype=float)
-                          / np.asarray(reference, dtype=float))))
+    return cast(FloatArray, np.abs(np.log2(np.asarray(frequency, dtype=float) / np.asarray(reference, dtype=float))))
 
 
 def flag_near_resonance(
-    frequencies: FloatOrArray | dict[str, FloatOrArray], resonance: ArrayLike, octaves: float = 1.0 / 3.0,
+    frequencies: FloatOrArray | dict[str, FloatOrArray],
+    resonance: ArrayLike,
+    octaves: float = 1.0 / 3.0,
     harmonics: int = 1,
 ) -> NDArray[np.bool_] | dict[str, bool]:
     r"""Which passage frequencies lie within a fraction of an octave of a resonance.

@@ -75,8 +75,7 @@ def radiated_power_from_velocity(
     >>> float(radiated_power_from_velocity(2.0, 0.5, 400.0))
     400.0
     """
-    return np.asarray(rho0_c0 * np.asarray(sigma_rad, dtype=float) * np.asarray(velocity_squared_area_integral),
-                      dtype=float)
+    return np.asarray(rho0_c0 * np.asarray(sigma_rad, dtype=float) * np.asarray(velocity_squared_area_integral), dtype=float)
 
 
 def radiated_power(
@@ -121,5 +120,4 @@ def radiated_power(
     """
     w = np.asarray(omega, dtype=float)
     ks2 = support_stiffness**2 * (1 + support_loss_factor**2)
-    return np.asarray(rho0_c0 * np.asarray(sigma_rad, dtype=float) * w**2 * np.asarray(integrated_force_spectrum)
-                      / ks2, dtype=float)
+    return np.asarray(rho0_c0 * np.asarray(sigma_rad, dtype=float) * w**2 * np.asarray(integrated_force_spectrum) / ks2, dtype=float)

@@ -119,9 +119,7 @@ def dispersion_frequency(rail: RailParameters, kx: ArrayLike) -> NDArray[np.floa
     return np.sqrt((rail.bending_stiffness * k**4 + rail.fastener_stiffness) / rail.mass_per_length)
 
 
-def point_receptance(
-    rail: RailParameters, omega: ArrayLike, base_receptance: ArrayLike | None = None
-) -> NDArray[np.complex128]:
+def point_receptance(rail: RailParameters, omega: ArrayLike, base_receptance: ArrayLike | None = None) -> NDArray[np.complex128]:
     """Driving-point receptance :math:`\\xi(0)/q` of the infinite rail [m/N].
 
     Closed form :math:`1/(2\\sqrt2 E_rI_r a^3)`, :math:`a^4 = (K^* -
@@ -236,15 +234,11 @@ def rail_wavenumber_integral(
     if form != "exact":
         raise ValueError("form must be 'exact', 'delta0' or 'published'")
     safe = np.where(d > 0.0, d, 1.0)
-    ratio = np.where(d > 0.0,
-                     np.sin(0.75 * np.arctan(safe)) / (safe * (1.0 + safe**2) ** 0.375),
-                     0.75)
+    ratio = np.where(d > 0.0, np.sin(0.75 * np.arctan(safe)) / (safe * (1.0 + safe**2) ** 0.375), 0.75)
     return cast(NDArray[np.float64], k4 / (2.0 * _SQRT2) * ratio)
 
 
-def rigid_base_integrated_force_spectrum(
-    rail: RailParameters, width: float, frequency_hz: ArrayLike
-) -> NDArray[np.float64]:
+def rigid_base_integrated_force_spectrum(rail: RailParameters, width: float, frequency_hz: ArrayLike) -> NDArray[np.float64]:
     r"""Integrated floor-force spectrum with the track bonded to the floor [m^-2].
 
     The reference for the exact-model insertion loss: the same rail and

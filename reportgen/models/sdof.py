@@ -158,7 +158,9 @@ def damping_ratio_from_loss_factor(loss_factor: ArrayLike, frequency_hz: ArrayLi
     return cast(NDArray[np.float64], np.asarray(loss_factor) * np.asarray(resonance_hz) / (2.0 * np.asarray(frequency_hz)))
 
 
-def _ratio2_loss2(frequency_hz: ArrayLike, resonance_hz: ArrayLike, loss_factor: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def _ratio2_loss2(
+    frequency_hz: ArrayLike, resonance_hz: ArrayLike, loss_factor: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Squared frequency ratio :math:`(f/f_{os})^2` and squared loss factor of eq. 2.47 / eq. 4.1."""
     r2 = (np.asarray(frequency_hz, dtype=float) / np.asarray(resonance_hz, dtype=float)) ** 2
     return r2, np.asarray(loss_factor, dtype=float) ** 2

@@ -113,9 +113,11 @@ __all__ = [
     "track_receptance",
 ]
 
+
 @lru_cache(maxsize=16)
-def _coincidence_grid(width: float, poisson_ratio: float, rail_position: float, n_elements: int,
-                      k_end: float) -> tuple[FloatArray, FloatArray, FloatArray]:
+def _coincidence_grid(
+    width: float, poisson_ratio: float, rail_position: float, n_elements: int, k_end: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
     """k grid of the coincidence search with lambda_j(k) and psi_j(y0; k) (read-only, cached)."""
     geometry = SlabParameters(1.0, 1.0, width, poisson_ratio, 1.0, 0.0, rail_position)
     kg = np.linspace(1e-6 * k_end, k_end, 2000)
@@ -126,7 +128,6 @@ def _coincidence_grid(width: float, poisson_ratio: float, rail_position: float, 
     return kx, lam, psi
 
 
-
 # ---------------------------------------------------------------------------
 # Core wavenumber-domain solution
 
@@ -135,8 +136,9 @@ def _complex(k: float, eta: float) -> complex:
     return k * (1.0 - 1j * eta)
 
 
-def _response(rail: RailParameters, slab: SlabParameters, modes: Any, k: FloatArray,
-              omega: FloatArray) -> tuple[ComplexArray, ComplexArray]:
+def _response(
+    rail: RailParameters, slab: SlabParameters, modes: Any, k: FloatArray, omega: FloatArray
+) -> tuple[ComplexArray, ComplexArray]:
     """Exact wavenumber-domain solution at points (k, omega), both shape (P,).
 
     Returns xi/q [m^2/N], w_n/q [m^2/N] (P, n_modes).
@@ -163,9 +165,16 @@ def _k_top(rail: RailParameters, slab: SlabParameters, omega_max: float) -> floa
     return float(12.0 * max(c))
 
 
-def _breakpoints(rail: RailParameters, slab: SlabParameters, modes: Any, omega: FloatArray, k_top: float,
-                 grade: tuple[float, ...] = (1e-3, 1e-2, 0.1), n_uniform: int = 10,
-                 full: bool = False) -> list[FloatArray]:
+def _breakpoints(
+    rail: RailParameters,
+    slab: SlabParameters,
+    modes: Any,
+    omega: FloatArray,
+    k_top: float,
+    grade: tuple[float, ...] = (1e-3, 1e-2, 0.1),
+    n_uniform: int = 10,
+    full: bool = False,
+) -> list[FloatArray]:
     """Per-frequency breakpoints at free-wave wavenumbers (k >= 0) [rad/m]."""
     n_k = 300
     kg = np.linspace(0.0, k_top, n_k) if not hasattr(modes, "k_table") else modes.k_table
@@ -262,8 +271,9 @@ class DispersionResult:
     slab: np.ndarray
 
 
-def _integration_setup(rail: RailParameters, slab: SlabParameters, frequency_hz: ArrayLike, n_elements: int,
-                       modes: Any) -> tuple[FloatArray, FloatArray, Any, float]:
+def _integration_setup(
+    rail: RailParameters, slab: SlabParameters, frequency_hz: ArrayLike, n_elements: int, modes: Any
+) -> tuple[FloatArray, FloatArray, Any, float]:
     """Frequencies [Hz], angular frequencies [rad/s], the cross-mode provider (default the strip
     table of ``slab``) and the top wavenumber [rad/m] of a k_x integral."""
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
@@ -396,8 +406,7 @@ def rail_impedance(rail: RailParameters, slab: SlabParameters, frequency_hz: Arr
     return 1.0 / (-1j * 2 * np.pi * f * rail_receptance(rail, slab, f, **kwargs))
 
 
-def coupled_dispersion(rail: RailParameters, slab: SlabParameters, kx: Any, *,
-                       n_elements: int = 20) -> DispersionResult:
+def coupled_dispersion(rail: RailParameters, slab: SlabParameters, kx: Any, *, n_elements: int = 20) -> DispersionResult:
     """Undamped coupled dispersion curves (eq. C.5 / C.10c zeros, Fig. 2.7) and the uncoupled curves (eq. 2.2, 2.4, Fig. 2.3).
 
     For each real :math:`k_x` the generalized eigenproblem of the rail DOF plus
@@ -492,17 +501,17 @@ def coincidence_frequencies(
     def diff(k: float | FloatArray) -> tuple[FloatArray, FloatArray]:
         ms = sm.solve(k)
         w1 = (
-            slab.bending_stiffness * ms.lam[:, mode]
-            + slab.support_stiffness
-            + rail.fastener_stiffness * ms.psi_y0[:, mode] ** 2 / L
+            slab.bending_stiffness * ms.lam[:, mode] + slab.support_stiffness + rail.fastener_stiffness * ms.psi_y0[:, mode] ** 2 / L
         ) / slab.mass_per_area
         wr = (rail.bending_stiffness * ms.kx**4 + rail.fastener_stiffness) / rail.mass_per_length
         return wr - w1, wr
 
-    kg, lam_g, psi_g = _coincidence_grid(float(slab.width), float(slab.poisson_ratio), float(slab.rail_position),
-                                         int(n_elements), float(k_end))
-    w1_g = (slab.bending_stiffness * lam_g[:, mode] + slab.support_stiffness
-            + rail.fastener_stiffness * psi_g[:, mode] ** 2 / L) / slab.mass_per_area
+    kg, lam_g, psi_g = _coincidence_grid(
+        float(slab.width), float(slab.poisson_ratio), float(slab.rail_position), int(n_elements), float(k_end)
+    )
+    w1_g = (
+        slab.bending_stiffness * lam_g[:, mode] + slab.support_stiffness + rail.fastener_stiffness * psi_g[:, mode] ** 2 / L
+    ) / slab.mass_per_area
     d = (rail.bending_stiffness * kg**4 + rail.fastener_stiffness) / rail.mass_per_length - w1_g
     out = []
     for i in np.nonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]:
@@ -549,8 +558,9 @@ class WavenumberResponse:
     floor_pressure: np.ndarray | None
 
 
-def wavenumber_response(rail: RailParameters, slab: SlabParameters, kx: Any, frequency_hz: ArrayLike, *,
-                        y: Any = None, n_elements: int = 20) -> WavenumberResponse:
+def wavenumber_response(
+    rail: RailParameters, slab: SlabParameters, kx: Any, frequency_hz: ArrayLike, *, y: Any = None, n_elements: int = 20
+) -> WavenumberResponse:
     """Exact rail, fastener, slab-modal and slab-field response at given (k_x, f) (eq. C.7, 2.22).
 
     Uses the exact strip modes at each ``kx`` (no interpolation), all modes.
@@ -594,8 +604,9 @@ def wavenumber_response(rail: RailParameters, slab: SlabParameters, kx: Any, fre
     return WavenumberResponse(kx, f, xi, fr, wn, y, field, pressure)
 
 
-def mode_transmissibility(rail: RailParameters, slab: SlabParameters, kx: float, frequency_hz: ArrayLike, *,
-                          n_elements: int = 20) -> FloatArray:
+def mode_transmissibility(
+    rail: RailParameters, slab: SlabParameters, kx: float, frequency_hz: ArrayLike, *, n_elements: int = 20
+) -> FloatArray:
     """Constant-wavenumber modal transmissibility (eq. 2.25) [-].
 
     :math:`T_{n,k_x}(\\omega) = L\\,|K_s^*\\hat w_n/\\hat q|`: the modal floor
@@ -685,8 +696,9 @@ def track_modes(track: TrackAssembly, f_max_hz: float, *, n_elements: int = 20) 
     return cross_modes(track, _k_top(rail, slab, 2 * np.pi * float(f_max_hz)), n_elements)
 
 
-def track_force_spectrum(track: TrackAssembly, frequency_hz: ArrayLike, *, rtol: float = 1e-3,
-                         n_elements: int = 20, modes: Modes | None = None) -> ForceSpectrumResult:
+def track_force_spectrum(
+    track: TrackAssembly, frequency_hz: ArrayLike, *, rtol: float = 1e-3, n_elements: int = 20, modes: Modes | None = None
+) -> ForceSpectrumResult:
     """Integrated spectrum of the floor force :math:`\\Pi_F/S_q` [m^-2] of any one-rail track (eq. 2.26-2.28).
 
     A floating slab or floating ties: the exact solution of
@@ -712,8 +724,9 @@ def track_force_spectrum(track: TrackAssembly, frequency_hz: ArrayLike, *, rtol:
     return integrated_force_spectrum(rail, slab, f, rtol=rtol, n_elements=n_elements, modes=modes)
 
 
-def track_receptance(track: TrackAssembly, frequency_hz: ArrayLike, *, rtol: float = 1e-6,
-                     n_elements: int = 20, modes: Modes | None = None) -> NDArray[np.complex128]:
+def track_receptance(
+    track: TrackAssembly, frequency_hz: ArrayLike, *, rtol: float = 1e-6, n_elements: int = 20, modes: Modes | None = None
+) -> NDArray[np.complex128]:
     """Driving-point receptance of the rail :math:`\\xi(0)/q` [m/N] of any one-rail track.
 
     Floating section: :func:`rail_receptance` (eq. C.12 at x = 0); reference

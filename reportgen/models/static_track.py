@@ -14,34 +14,14 @@ from the theory of beams on an elastic (Winkler) foundation [2]_:
       M(x) = \frac{P}{4\beta} e^{-\beta|x|}(\cos\beta|x| - \sin\beta|x|)
 
   and superposition of the wheels of a train;
-* floating ties: fastener and tie pad in series (the tie mass is irrelevant
-  statically);
-* floating slab: rail on fasteners on a slab beam on its supports (two-layer
-  model), solved exactly by a numerical inverse Fourier transform at
-  :math:`\omega = 0`, with the sign convention of eq. 2.10 of [1]_.
+* floating ties and the floating slab (two-layer model): see
+  :mod:`reportgen.models.two_layer_track`.
 
 plus the design rules of §4 of [1]_: support stiffness including the air
 trapped under the slab, mass per length for a target resonance (8 to 25 Hz).
 
 Sign convention: loads and deflections positive downward; moments positive
 sagging (tension at the rail foot under a wheel).
-
-Two-rail slab in a single-rail model
-------------------------------------
-The slab carries both rails. :func:`two_layer_rail_deflection` represents this
-by a *width fraction* :math:`\chi` of the slab that works with the modelled
-rail: the slab beam has bending stiffness :math:`\chi D L` and support
-stiffness :math:`\chi K_s L` per unit length.
-
-* ``width_fraction=0.5`` (default): both rails carry equal wheel loads at the
-  same :math:`x` (an axle) and the slab cross-section stays straight (first
-  cross-mode, :math:`n = 1`, :math:`\gamma_1 = 0`, eq. 2.4 of [1]_). The
-  slab under two rails each loaded by :math:`P` is then exactly the half slab
-  under one rail loaded by :math:`P`. This is the design case.
-* ``width_fraction=1.0``: only the modelled rail is loaded and the whole slab
-  works with it (rocking and cross bending ignored): the 1975 single-rail
-  dynamic model of §2.2. It under-estimates the static deflection of a real
-  axle load by up to a factor two in the slab part and is *not* conservative.
 
 References
 ----------
@@ -57,12 +37,10 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy import integrate
 
 from reportgen.models.arrays import FloatArray, FloatOrArray
 
@@ -75,11 +53,6 @@ __all__ = [
     "train_moment",
     "train_extremes",
     "bending_stress",
-    "series_stiffness",
-    "floating_tie_foundation_modulus",
-    "two_layer_effective_modulus",
-    "two_layer_rail_deflection",
-    "two_layer_rail_moment",
     "air_layer_stiffness",
     "support_stiffness_with_air",
     "mass_for_resonance",
@@ -118,11 +91,12 @@ def winkler_beta(bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArr
     >>> float(winkler_beta(1.0, 4.0))
     1.0
     """
-    return (np.asarray(foundation_modulus, dtype=float)
-            / (4.0 * np.asarray(bending_stiffness, dtype=float))) ** 0.25
+    return (np.asarray(foundation_modulus, dtype=float) / (4.0 * np.asarray(bending_stiffness, dtype=float))) ** 0.25
 
 
-def winkler_deflection(x: FloatOrArray, load: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray) -> FloatArray:
+def winkler_deflection(
+    x: FloatOrArray, load: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray
+) -> FloatArray:
     r"""Deflection of an infinite beam on a Winkler foundation under a point load.
 
     .. math::
@@ -243,10 +217,14 @@ def axle_positions(axle_spacing: FloatOrArray, truck_centres: FloatOrArray, car_
     if not 0.0 <= axle_spacing <= truck_centres <= car_length:
         raise ValueError("need 0 <= axle_spacing <= truck_centres <= car_length")
     half = 0.5 * car_length
-    in_car = np.array([half - 0.5 * truck_centres - 0.5 * axle_spacing,
-                       half - 0.5 * truck_centres + 0.5 * axle_spacing,
-                       half + 0.5 * truck_centres - 0.5 * axle_spacing,
-                       half + 0.5 * truck_centres + 0.5 * axle_spacing])
+    in_car = np.array(
+        [
+            half - 0.5 * truck_centres - 0.5 * axle_spacing,
+            half - 0.5 * truck_centres + 0.5 * axle_spacing,
+            half + 0.5 * truck_centres - 0.5 * axle_spacing,
+            half + 0.5 * truck_centres + 0.5 * axle_spacing,
+        ]
+    )
     pos = (np.arange(n_cars)[:, None] * car_length + in_car[None, :]).ravel()
     return cast(FloatArray, np.sort(pos))
 
@@ -256,8 +234,9 @@ def _wheel_loads(axle_loads: FloatOrArray, n_axles: int) -> FloatArray:
     return 0.5 * loads
 
 
-def train_deflection(x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrArray, bending_stiffness: FloatOrArray,
-                     foundation_modulus: FloatOrArray) -> FloatArray:
+def train_deflection(
+    x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray
+) -> FloatArray:
     r"""Rail deflection under a train: superposition of Hetényi point loads.
 
     :math:`w(x) = \sum_i w_H(x - x_i; P_i)` with the wheel load
@@ -294,11 +273,12 @@ def train_deflection(x: FloatOrArray, positions: FloatOrArray, axle_loads: Float
     wheels = _wheel_loads(axle_loads, positions.size)
     xx = np.asarray(x, dtype=float)
     d = xx[..., None] - positions
-    return cast(FloatArray, np.sum(winkler_deflection(d, wheels, bending_stiffness,
-                                     foundation_modulus), axis=-1))
+    return cast(FloatArray, np.sum(winkler_deflection(d, wheels, bending_stiffness, foundation_modulus), axis=-1))
 
 
-def train_moment(x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray) -> FloatArray:
+def train_moment(
+    x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrArray, bending_stiffness: FloatOrArray, foundation_modulus: FloatOrArray
+) -> FloatArray:
     r"""Rail bending moment under a train (superposition, Hetényi 1946 [2]_).
 
     :math:`M(x) = \sum_i M_H(x - x_i; Q_i/2)` with :math:`M_H` from
@@ -333,16 +313,16 @@ def train_moment(x: FloatOrArray, positions: FloatOrArray, axle_loads: FloatOrAr
     positions = np.atleast_1d(np.asarray(positions, dtype=float))
     wheels = _wheel_loads(axle_loads, positions.size)
     d = np.asarray(x, dtype=float)[..., None] - positions
-    return cast(FloatArray, np.sum(winkler_moment(d, wheels, bending_stiffness,
-                                 foundation_modulus), axis=-1))
+    return cast(FloatArray, np.sum(winkler_moment(d, wheels, bending_stiffness, foundation_modulus), axis=-1))
 
 
-def train_extremes(x: ArrayLike, deflection: ArrayLike, moment: ArrayLike, positions: ArrayLike, wheel_load: float,
-                   n_grid: int = 4001) -> dict[str, Any]:
+def train_extremes(
+    x: ArrayLike, deflection: ArrayLike, moment: ArrayLike, positions: ArrayLike, wheel_load: float, n_grid: int = 4001
+) -> dict[str, Any]:
     r"""Extreme rail deflection and moment under a train by superposing one wheel's influence lines.
 
     Linear superposition of the single-wheel influence lines :math:`w_1(|x - x_i|)`,
-    :math:`M_1(|x - x_i|)` (e.g. :func:`winkler_deflection`, :func:`two_layer_rail_deflection`
+    :math:`M_1(|x - x_i|)` (e.g. :func:`winkler_deflection`, :func:`reportgen.models.two_layer_track.two_layer_rail_deflection`
     per unit load, tabulated on :math:`0 \le x \le x_{max}`, zero beyond) for equal wheel
     loads at the axle positions :math:`x_i`, on a uniform grid of ``n_grid`` points from
     :math:`x_1 - x_{max}` to :math:`x_n + x_{max}` united with the axle positions
@@ -389,8 +369,15 @@ def train_extremes(x: ArrayLike, deflection: ArrayLike, moment: ArrayLike, posit
     w = wheel_load * np.where(inside, np.interp(d, x, w1), 0.0).sum(axis=1)
     m = wheel_load * np.where(inside, np.interp(d, x, m1), 0.0).sum(axis=1)
     i = int(np.argmax(w))
-    return {"grid": grid, "deflection": w, "moment": m, "max_deflection": w[i], "x_max_deflection": grid[i],
-            "max_moment": m.max(), "min_moment": m.min()}
+    return {
+        "grid": grid,
+        "deflection": w,
+        "moment": m,
+        "max_deflection": w[i],
+        "x_max_deflection": grid[i],
+        "max_moment": m.max(),
+        "min_moment": m.min(),
+    }
 
 
 def bending_stress(moment: FloatOrArray, section_modulus: FloatOrArray) -> FloatArray:
@@ -417,294 +404,11 @@ def bending_stress(moment: FloatOrArray, section_modulus: FloatOrArray) -> Float
 
 
 # ---------------------------------------------------------------------------
-# Foundation moduli
-# ---------------------------------------------------------------------------
-
-
-def series_stiffness(*stiffnesses: ArrayLike) -> FloatArray:
-    r"""Stiffness of springs in series, :math:`1/k = \sum_i 1/k_i`.
-
-    ``numpy.inf`` is allowed (rigid element).
-
-    Parameters
-    ----------
-    *stiffnesses : array_like
-        Stiffnesses in a common unit (e.g. [N/m^2]).
-
-    Returns
-    -------
-    numpy.ndarray or float
-        Series stiffness [same unit].
-
-    Examples
-    --------
-    >>> float(series_stiffness(2.0, 2.0)), float(series_stiffness(3.0, np.inf))
-    (1.0, 3.0)
-    """
-    return cast(FloatArray, 1.0 / sum(1.0 / np.asarray(k, dtype=float) for k in stiffnesses))
-
-
-def floating_tie_foundation_modulus(fastener_stiffness: FloatOrArray, pad_stiffness_per_tie: FloatOrArray,
-                                    tie_spacing: FloatOrArray, rails_per_tie: int=2) -> FloatArray:
-    r"""Foundation modulus of one rail on floating ties (static).
-
-    Fastener and tie pad act in series; the tie mass does not enter a static
-    calculation. The pad of one tie is smeared along the track and shared by
-    the rails on the tie (a rigid tie loaded equally by both wheels of an
-    axle):
-
-    .. math::
-
-        k = \left(\frac{1}{K_r} + \frac{n_r\, a}{k_{pad}}\right)^{-1}
-
-    (springs in series; Hetényi 1946, Ch. I, continuous support of discrete
-    springs smeared over their spacing [2]_; the smearing is valid when the
-    tie spacing is small compared with :math:`1/\beta`).
-
-    Parameters
-    ----------
-    fastener_stiffness : array_like
-        :math:`K_r`, fastener stiffness per unit length of rail [N/m^2]
-        (fastener stiffness per fastener divided by the fastener spacing).
-    pad_stiffness_per_tie : array_like
-        :math:`k_{pad}`, vertical stiffness of the pads under one tie [N/m].
-    tie_spacing : array_like
-        :math:`a`, tie spacing along the track [m].
-    rails_per_tie : int, default 2
-        :math:`n_r`, rails sharing the pad of one tie.
-
-    Returns
-    -------
-    numpy.ndarray or float
-        Foundation modulus per unit length of one rail [N/m^2].
-
-    Examples
-    --------
-    >>> float(floating_tie_foundation_modulus(2.0e7, 4.0e7, 1.0))
-    10000000.0
-    """
-    k_pad = np.asarray(pad_stiffness_per_tie, dtype=float) / (
-        rails_per_tie * np.asarray(tie_spacing, dtype=float))
-    return series_stiffness(fastener_stiffness, k_pad)
-
-
-def two_layer_effective_modulus(k: FloatOrArray, fastener_stiffness: FloatOrArray, slab_bending_stiffness: FloatOrArray,
-                                slab_width: FloatOrArray, slab_support_stiffness: FloatOrArray,
-                                width_fraction: FloatOrArray=0.5) -> FloatArray:
-    r"""Wavenumber-dependent support of the rail by fasteners on a slab beam.
-
-    Static (:math:`\omega = 0`) limit of the chained rail-slab model of [1]_
-    (eq. 2.35 structure, first cross-mode):
-
-    .. math::
-
-        k_{eff}(k) = \left(\frac{1}{K_r} + \frac{1}{\chi L (D k^4 + K_s)}\right)^{-1}
-
-    Parameters
-    ----------
-    k : array_like
-        Wavenumber along the track [rad/m].
-    fastener_stiffness : float
-        :math:`K_r` per unit length of rail [N/m^2]; ``inf`` allowed.
-    slab_bending_stiffness : float
-        :math:`D` per unit width [N m]; ``inf`` allowed.
-    slab_width : float
-        :math:`L` [m].
-    slab_support_stiffness : float
-        :math:`K_s` per unit area [N/m^3]; ``inf`` allowed.
-    width_fraction : float, default 0.5
-        :math:`\chi`, share of the slab working with the modelled rail (see
-        module notes: 0.5 = both rails equally loaded).
-
-    Returns
-    -------
-    numpy.ndarray or float
-        :math:`k_{eff}` [N/m^2].
-
-    Examples
-    --------
-    >>> float(two_layer_effective_modulus(0.0, 2.0, 1.0, 2.0, 1.0, 1.0))
-    1.0
-    """
-    k = np.asarray(k, dtype=float)
-    with np.errstate(invalid="ignore"):  # inf * 0 at k = 0 for a rigid slab
-        bend = np.where(k == 0.0, 0.0, slab_bending_stiffness * k**4)
-    slab = width_fraction * slab_width * (bend + slab_support_stiffness)
-    with np.errstate(divide="ignore"):
-        return series_stiffness(fastener_stiffness, slab)
-
-
-def _inverse_ft_even(fun: Callable[[float], float], x: FloatOrArray, upper: float) -> FloatArray:
-    """(1/pi) * int_0^upper fun(u) cos(u x) du for each x (QUADPACK QAGS/QAWO).
-
-    ``fun`` must be negligible beyond ``upper``. The absolute tolerance is set
-    relative to int |fun| so that tiny far-field values do not stall QUADPACK.
-    """
-    x = np.asarray(x, dtype=float)
-    out = np.empty(x.shape)
-    norm = integrate.quad(lambda u: abs(fun(u)), 0.0, upper, limit=400)[0]
-    eps = 1e-13 * norm
-    for idx, xi in np.ndenumerate(np.abs(x)):
-        if xi == 0.0:
-            val = integrate.quad(fun, 0.0, upper, limit=400, epsabs=eps,
-                                 epsrel=1e-12)[0]
-        else:
-            val = integrate.quad(fun, 0.0, upper, weight="cos", wvar=xi,
-                                 limit=2000, epsabs=eps, epsrel=1e-12)[0]
-        out[idx] = val / np.pi
-    return cast(FloatArray, out if out.ndim else float(out))
-
-
-def _two_layer(
-    x: FloatOrArray, load: float, ei: float, k_r: float, d: float, width: float, k_s: float, chi: float, moment: bool
-) -> FloatOrArray:
-    """Two-layer static response = Hetényi reference + numerical correction.
-
-    The reference is Hetényi's beam on the large-k limit of k_eff (K_r), or,
-    for rigid fasteners, the exact composite beam (EI + chi D L on chi K_s L).
-    The correction integrand decays like k^-12, so QUADPACK converges fast.
-    """
-    ei, k_r = float(ei), float(k_r)
-    if np.isinf(k_r):
-        ei_ref, k_ref = ei + chi * width * d, chi * width * k_s
-    else:
-        ei_ref, k_ref = ei, k_r
-    x = np.asarray(x, dtype=float)
-    if moment:
-        ref = winkler_moment(x, load, ei_ref, k_ref)
-    else:
-        ref = winkler_deflection(x, load, ei_ref, k_ref)
-    if np.isinf(k_r) or np.isinf(d) or np.isinf(k_s):
-        return ref if ref.ndim else float(ref)  # reference is exact
-    scale = float(winkler_beta(ei_ref, k_ref))
-
-    def corr(u: float) -> float:
-        kk = u * scale
-        slab = chi * width * (d * kk**4 + k_s)
-        k_eff = k_r * slab / (k_r + slab)
-        # 1/(EI k^4 + k_eff) - 1/(EI k^4 + K_r); K_r - k_eff = K_r^2/(K_r + slab)
-        g = (k_r**2 / (k_r + slab)) / ((ei * kk**4 + k_eff) * (ei * kk**4 + k_r))
-        return g * ei * kk**2 if moment else g
-
-    # the correction decays at least as u**-8 (u**-6 for the moment with D = 0)
-    # relative to its u ~ 1 value: truncating at u = 64 costs < 2e-11.
-    val = _inverse_ft_even(corr, x * scale, 64.0)
-    return ref + float(load) * scale * val
-
-
-def two_layer_rail_deflection(x: FloatOrArray, load: float, rail_bending_stiffness: float, fastener_stiffness: float,
-                              slab_bending_stiffness: float, slab_width: float,
-                              slab_support_stiffness: float, width_fraction: float = 0.5) -> FloatOrArray:
-    r"""Static rail deflection of the two-layer rail–fastener–slab model.
-
-    Exact inverse Fourier transform (convention of eq. 2.10 of [1]_) at
-    :math:`\omega = 0`:
-
-    .. math::
-
-        \frac{w_r(x)}{P} = \frac{1}{2\pi}\int_{-\infty}^{\infty}
-        \frac{e^{jkx}\,dk}{E_r I_r k^4 + k_{eff}(k)}
-
-    with :math:`k_{eff}` from :func:`two_layer_effective_modulus`, evaluated
-    as Hetényi's closed form for the rail on :math:`K_r` plus a correction
-    integral (integrand decaying as :math:`k^{-12}`, truncated at
-    :math:`64\beta`) computed with QUADPACK (QAWO for :math:`x \ne 0`). Limits: with
-    :math:`K_s\to\infty` or :math:`D\to\infty` it is Hetényi's rail on
-    :math:`K_r`; with :math:`K_r\to\infty` it is Hetényi's beam of stiffness
-    :math:`E_rI_r + \chi D L` on :math:`\chi K_s L` [2]_.
-
-    Parameters
-    ----------
-    x : array_like
-        Distance from the load [m].
-    load : float
-        Wheel load :math:`P`, positive downward [N].
-    rail_bending_stiffness : float
-        :math:`E_r I_r` [N m^2].
-    fastener_stiffness : float
-        :math:`K_r` per unit length of rail [N/m^2].
-    slab_bending_stiffness : float
-        :math:`D` per unit width [N m].
-    slab_width : float
-        :math:`L` [m].
-    slab_support_stiffness : float
-        :math:`K_s` per unit area, including entrained air [N/m^3].
-    width_fraction : float, default 0.5
-        Share of the slab working with the modelled rail (module notes).
-
-    Returns
-    -------
-    numpy.ndarray or float
-        Rail deflection [m].
-
-    Examples
-    --------
-    Rigid slab supports reduce it to Hetényi, :math:`w_0 = P\beta/(2K_r)`:
-
-    >>> w = two_layer_rail_deflection(0.0, 2.0, 0.25, 1.0, 1.0, 1.0, np.inf)
-    >>> round(w, 9)
-    1.0
-    """
-    return _two_layer(x, load, rail_bending_stiffness, fastener_stiffness,
-                      slab_bending_stiffness, slab_width, slab_support_stiffness,
-                      width_fraction, moment=False)
-
-
-def two_layer_rail_moment(x: FloatOrArray, load: float, rail_bending_stiffness: float, fastener_stiffness: float,
-                          slab_bending_stiffness: float, slab_width: float,
-                          slab_support_stiffness: float, width_fraction: float = 0.5) -> FloatOrArray:
-    r"""Static rail bending moment of the two-layer model (exact inverse FT).
-
-    :math:`M = -E_rI_r\,w_r''`, hence
-
-    .. math::
-
-        \frac{M(x)}{P} = \frac{1}{2\pi}\int_{-\infty}^{\infty}
-        \frac{E_r I_r k^2 e^{jkx}\,dk}{E_r I_r k^4 + k_{eff}(k)}
-
-    (same model and limits as :func:`two_layer_rail_deflection`; Hetényi's
-    :math:`M_0 = P/(4\beta)` in the limits [2]_).
-
-    Parameters
-    ----------
-    x : array_like
-        Distance from the load [m].
-    load : float
-        Wheel load [N].
-    rail_bending_stiffness : float
-        :math:`E_r I_r` [N m^2].
-    fastener_stiffness : float
-        :math:`K_r` [N/m^2].
-    slab_bending_stiffness : float
-        :math:`D` [N m].
-    slab_width : float
-        :math:`L` [m].
-    slab_support_stiffness : float
-        :math:`K_s` [N/m^3].
-    width_fraction : float, default 0.5
-        Share of the slab working with the modelled rail.
-
-    Returns
-    -------
-    numpy.ndarray or float
-        Moment, positive sagging [N m].
-
-    Examples
-    --------
-    >>> round(two_layer_rail_moment(0.0, 4.0, 0.25, 1.0, 1.0, 1.0, np.inf), 9)
-    1.0
-    """
-    return _two_layer(x, load, rail_bending_stiffness, fastener_stiffness,
-                      slab_bending_stiffness, slab_width, slab_support_stiffness,
-                      width_fraction, moment=True)
-
-
-# ---------------------------------------------------------------------------
 # Support stiffness, entrained air and resonance
 # ---------------------------------------------------------------------------
 
 
-def air_layer_stiffness(gap_depth: FloatOrArray, pressure: FloatOrArray=P_ATM, gamma: FloatOrArray=GAMMA_AIR) -> FloatArray:
+def air_layer_stiffness(gap_depth: FloatOrArray, pressure: FloatOrArray = P_ATM, gamma: FloatOrArray = GAMMA_AIR) -> FloatArray:
     r"""Stiffness per unit area of a sealed air layer trapped under a slab.
 
     Adiabatic compression of an enclosed layer of depth :math:`d` by a uniform
@@ -737,8 +441,9 @@ def air_layer_stiffness(gap_depth: FloatOrArray, pressure: FloatOrArray=P_ATM, g
     return cast(FloatArray, gamma * pressure / np.asarray(gap_depth, dtype=float))
 
 
-def support_stiffness_with_air(support_stiffness: FloatOrArray, gap_depth: FloatOrArray, pressure: FloatOrArray=P_ATM,
-                               gamma: FloatOrArray=GAMMA_AIR) -> FloatArray:
+def support_stiffness_with_air(
+    support_stiffness: FloatOrArray, gap_depth: FloatOrArray, pressure: FloatOrArray = P_ATM, gamma: FloatOrArray = GAMMA_AIR
+) -> FloatArray:
     r"""Slab support stiffness per area including the entrained air (§4 of [1]_).
 
     Pads and air act in parallel: :math:`K_s = K_{pad} + \gamma p_0/d`
@@ -765,8 +470,7 @@ def support_stiffness_with_air(support_stiffness: FloatOrArray, gap_depth: Float
     >>> float(support_stiffness_with_air(1.0e7, np.inf))
     10000000.0
     """
-    return cast(FloatArray, np.asarray(support_stiffness, dtype=float) + air_layer_stiffness(
-        gap_depth, pressure, gamma))
+    return cast(FloatArray, np.asarray(support_stiffness, dtype=float) + air_layer_stiffness(gap_depth, pressure, gamma))
 
 
 def mass_for_resonance(stiffness: FloatOrArray, resonance_frequency: FloatOrArray) -> FloatArray:
@@ -793,5 +497,4 @@ def mass_for_resonance(stiffness: FloatOrArray, resonance_frequency: FloatOrArra
     >>> float(mass_for_resonance((2 * np.pi * 10.0) ** 2 * 1000.0, 10.0))
     1000.0
     """
-    return np.asarray(stiffness, dtype=float) / (
-        2.0 * np.pi * np.asarray(resonance_frequency, dtype=float)) ** 2
+    return np.asarray(stiffness, dtype=float) / (2.0 * np.pi * np.asarray(resonance_frequency, dtype=float)) ** 2

@@ -104,13 +104,26 @@ def tie_mass(density: ArrayLike, depth: ArrayLike, length: ArrayLike, width: Arr
     >>> float(tie_mass(2400.0, 0.25, 2.5, 0.3))
     450.0
     """
-    return (cast(FloatArray, np.asarray(density, dtype=float) * np.asarray(depth, dtype=float)
-            * np.asarray(length, dtype=float) * np.asarray(width, dtype=float)))
+    return cast(
+        FloatArray,
+        np.asarray(density, dtype=float)
+        * np.asarray(depth, dtype=float)
+        * np.asarray(length, dtype=float)
+        * np.asarray(width, dtype=float),
+    )
 
 
-def smeared_tie_parameters(tie_length: float, tie_width: float, tie_spacing: float, tie_mass: float,
-                           tie_bending_stiffness: float, pad_stiffness_per_tie: float,
-                           pad_loss_factor: float, rail_position: float, poisson_ratio: float = 0.0) -> SlabParameters:
+def smeared_tie_parameters(
+    tie_length: float,
+    tie_width: float,
+    tie_spacing: float,
+    tie_mass: float,
+    tie_bending_stiffness: float,
+    pad_stiffness_per_tie: float,
+    pad_loss_factor: float,
+    rail_position: float,
+    poisson_ratio: float = 0.0,
+) -> SlabParameters:
     r"""Smear discrete floating ties into the orthotropic plate of §2.10 of [1]_.
 
     .. math::
@@ -252,8 +265,7 @@ def _free_free_shape(y: ArrayLike, gl: float, width: float) -> FloatArray:
     # cosh(x s) - sigma sinh(x s) = [(1 - sigma) e^{x s} + (1 + sigma) e^{-x s}]/2,
     # with (1 - sigma) e^{x s} evaluated without overflow or cancellation.
     em = np.exp(-x)
-    one_minus = (np.cos(x) - np.sin(x) - em) * 2.0 * np.exp(x * (s - 1.0)) / (
-        1.0 - em**2 - 2.0 * np.sin(x) * em)
+    one_minus = (np.cos(x) - np.sin(x) - em) * 2.0 * np.exp(x * (s - 1.0)) / (1.0 - em**2 - 2.0 * np.sin(x) * em)
     hyper = 0.5 * (one_minus + (1.0 + sigma) * np.exp(-x * s))
     return cast(FloatArray, np.cos(x * s) - sigma * np.sin(x * s) + hyper)
 
@@ -324,11 +336,9 @@ def tie_cross_modes(ties: SlabParameters, n_elastic: int = 3, include_rocking: b
     [1.0, 0.0, -1.215644]
     """
     gamma = cross_mode_wavenumbers(ties.width, n_elastic, include_rocking)
-    psi = cross_mode_shapes(ties.rail_position, ties.width, n_elastic,
-                            include_rocking)
+    psi = cross_mode_shapes(ties.rail_position, ties.width, n_elastic, include_rocking)
     omega = cut_on_frequencies(ties, gamma**4)
-    return {"gamma": gamma, "psi_y0": psi, "omega": omega,
-            "frequency": omega / (2.0 * np.pi)}
+    return {"gamma": gamma, "psi_y0": psi, "omega": omega, "frequency": omega / (2.0 * np.pi)}
 
 
 # ---------------------------------------------------------------------------
@@ -340,11 +350,12 @@ def _tie_denominator(omega: ArrayLike, ties: SlabParameters, gamma: ArrayLike) -
     omega_os2 = ties.support_stiffness / ties.mass_per_area
     w2 = np.asarray(omega, dtype=float)[..., None] ** 2
     g4 = np.asarray(gamma, dtype=float) ** 4
-    return ((1.0 - w2 / omega_os2 + ties.bending_stiffness / ties.support_stiffness * g4) ** 2
-            + ties.support_loss_factor**2)
+    return (1.0 - w2 / omega_os2 + ties.bending_stiffness / ties.support_stiffness * g4) ** 2 + ties.support_loss_factor**2
 
 
-def eq_2_56_force_spectrum(kx: FloatOrArray, omega: FloatOrArray, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike) -> FloatArray:
+def eq_2_56_force_spectrum(
+    kx: FloatOrArray, omega: FloatOrArray, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike
+) -> FloatArray:
     r"""Wavenumber spectrum of the tie-pad force per mode, eq. 2.56 of [1]_.
 
     .. math::
@@ -389,17 +400,18 @@ def eq_2_56_force_spectrum(kx: FloatOrArray, omega: FloatOrArray, rail: RailPara
     1.0
     """
     omega_or2 = rail.fastener_stiffness / rail.mass_per_length
-    kx, omega = np.broadcast_arrays(np.asarray(kx, dtype=float),
-                                    np.asarray(omega, dtype=float))
-    rail_den = np.abs(omega_or2 * (1.0 - 1j * rail.fastener_loss_factor)
-                      + rail.bending_stiffness / rail.mass_per_length * kx**4
-                      - omega**2) ** 2
+    kx, omega = np.broadcast_arrays(np.asarray(kx, dtype=float), np.asarray(omega, dtype=float))
+    rail_den = (
+        np.abs(omega_or2 * (1.0 - 1j * rail.fastener_loss_factor) + rail.bending_stiffness / rail.mass_per_length * kx**4 - omega**2) ** 2
+    )
     rail_part = omega_or2**2 * (1.0 + rail.fastener_loss_factor**2) / rail_den
     tie_part = (1.0 + ties.support_loss_factor**2) / _tie_denominator(omega, ties, gamma)
     return cast(FloatArray, rail_part[..., None] * np.asarray(psi_y0, dtype=float) ** 2 * tie_part)
 
 
-def eq_2_57_integrated_spectrum(omega: ArrayLike, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike) -> FloatArray:
+def eq_2_57_integrated_spectrum(
+    omega: ArrayLike, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike
+) -> FloatArray:
     r"""Integrated spectrum of the tie-pad force, eq. 2.57 of [1]_.
 
     .. math::
@@ -435,13 +447,16 @@ def eq_2_57_integrated_spectrum(omega: ArrayLike, rail: RailParameters, ties: Sl
     0.991285559476
     """
     integral = rail_model.rail_wavenumber_integral(rail_model.kappa1(rail), rail.fastener_loss_factor)
-    num = ((1.0 + ties.support_loss_factor**2) * (1.0 + rail.fastener_loss_factor**2)
-           * ties.width * np.asarray(psi_y0, dtype=float) ** 2)
+    num = (1.0 + ties.support_loss_factor**2) * (1.0 + rail.fastener_loss_factor**2) * ties.width * np.asarray(psi_y0, dtype=float) ** 2
     return cast(FloatArray, np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1) * integral)
 
 
 def eq_2_58_integrated_spectrum(
-    omega: ArrayLike, rail: RailParameters, ties: SlabParameters, gamma: ArrayLike, psi_y0: ArrayLike,
+    omega: ArrayLike,
+    rail: RailParameters,
+    ties: SlabParameters,
+    gamma: ArrayLike,
+    psi_y0: ArrayLike,
     form: Literal["published", "corrected"] = "published",
 ) -> FloatArray:
     r"""Integrated spectrum of the tie-pad force, eq. 2.58 of [1]_ (:math:`\delta_r<1`).
@@ -482,14 +497,11 @@ def eq_2_58_integrated_spectrum(
     if form != "published":
         raise ValueError("form must be 'published' or 'corrected'")
     factor = rail_model.rail_wavenumber_integral(rail_model.kappa1(rail), form="published")
-    num = ((1.0 + ties.support_loss_factor**2) * ties.width
-           * np.asarray(psi_y0, dtype=float) ** 2 * factor)
+    num = (1.0 + ties.support_loss_factor**2) * ties.width * np.asarray(psi_y0, dtype=float) ** 2 * factor
     return cast(FloatArray, np.sum(num / _tie_denominator(omega, ties, gamma), axis=-1))
 
 
-def eq_2_59_second_factor(
-    width: ArrayLike, kappa1: ArrayLike, form: Literal["published", "delta0"] = "published"
-) -> FloatArray:
+def eq_2_59_second_factor(width: ArrayLike, kappa1: ArrayLike, form: Literal["published", "delta0"] = "published") -> FloatArray:
     r"""The "second term" of eq. 2.59 of [1]_, :math:`L(\kappa_1/64)^{1/4}`.
 
     §2.10 of [1]_ says it is "approximately equal to two for typical
@@ -529,8 +541,14 @@ def eq_2_59_second_factor(
     return cast(FloatArray, np.asarray(width, dtype=float) * rail_model.rail_wavenumber_integral(kappa1, form=form))
 
 
-def eq_2_59_integrated_spectrum(omega: ArrayLike, omega_os: float, delta_s: float, width: ArrayLike, kappa1: ArrayLike,
-                                form: Literal["published", "delta0"] = "published") -> FloatArray:
+def eq_2_59_integrated_spectrum(
+    omega: ArrayLike,
+    omega_os: float,
+    delta_s: float,
+    width: ArrayLike,
+    kappa1: ArrayLike,
+    form: Literal["published", "delta0"] = "published",
+) -> FloatArray:
     r"""First-cross-mode integrated spectrum of the ties, eq. 2.59 of [1]_.
 
     .. math::

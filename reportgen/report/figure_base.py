@@ -93,11 +93,12 @@ def to_svg(fig, fig_id: str) -> str:
     fig.savefig(buf, format="svg", metadata={"Date": None, "Creator": None, "Format": None, "Type": None})
     plt.close(fig)
     text = buf.getvalue()
-    text = text[text.index("<svg"):]  # drop the XML declaration and DOCTYPE for inlining
+    text = text[text.index("<svg") :]  # drop the XML declaration and DOCTYPE for inlining
     text = _prefix_ids(text, fig_id)
     # responsive in the browser, exact size kept by the viewBox
-    text = re.sub(r'<svg([^>]*?) width="([0-9.]+)pt" height="([0-9.]+)pt"',
-                  r'<svg\1 width="\2pt" height="\3pt" class="figure-svg"', text, count=1)
+    text = re.sub(
+        r'<svg([^>]*?) width="([0-9.]+)pt" height="([0-9.]+)pt"', r'<svg\1 width="\2pt" height="\3pt" class="figure-svg"', text, count=1
+    )
     return text
 
 

@@ -44,8 +44,22 @@ from reportgen.report.track_figures import (
     ties_exact_vs_1975,
 )
 
-__all__ = ["DESIGN_COLOR", "FAMILY_CMAP", "RC", "REGISTRY", "SLOTS", "Figure", "FigureSpec", "Series", "build_all",
-           "by_slot", "figure_style", "place", "render", "to_svg"]
+__all__ = [
+    "DESIGN_COLOR",
+    "FAMILY_CMAP",
+    "RC",
+    "REGISTRY",
+    "SLOTS",
+    "Figure",
+    "FigureSpec",
+    "Series",
+    "build_all",
+    "by_slot",
+    "figure_style",
+    "place",
+    "render",
+    "to_svg",
+]
 
 
 # --------------------------------------------------------------------------- SDOF
@@ -60,22 +74,22 @@ def sdof_family(results: dict) -> Figure:
     fig = Figure(
         id="sdof-family",
         title="Force transmissibility of the single-degree-of-freedom model",
-        caption=("Force transmissibility 20 log10 T_F against f/f_os for viscous damping "
-                 "(eq. 2.49; the family of Fig. 1.2 of the 1975 report), and the design's own curve "
-                 f"({d['support_damping_model']}, f_os = {d['slab_resonance_hz']:.2f} Hz) in bold."),
+        caption=(
+            "Force transmissibility 20 log10 T_F against f/f_os for viscous damping "
+            "(eq. 2.49; the family of Fig. 1.2 of the 1975 report), and the design's own curve "
+            f"({d['support_damping_model']}, f_os = {d['slab_resonance_hz']:.2f} Hz) in bold."
+        ),
     )
     cmap = plt.get_cmap(FAMILY_CMAP)
 
     def draw(f, ax):
         n = len(fam["curves"])
         for i, c in enumerate(fam["curves"]):
-            ax.semilogx(r, c["transmissibility_db"], color=cmap(0.1 + 0.8 * i / max(n - 1, 1)),
-                        lw=0.9, label=f"ζ = {c['damping_ratio']:g}")
+            ax.semilogx(r, c["transmissibility_db"], color=cmap(0.1 + 0.8 * i / max(n - 1, 1)), lw=0.9, label=f"ζ = {c['damping_ratio']:g}")
         ax.semilogx(r, fam["design_transmissibility_db"], color=DESIGN_COLOR, lw=2.4, label="this design")
         ax.axhline(0.0, color="k", lw=0.6)
         ax.axvline(np.sqrt(2.0), color="0.4", lw=0.6, ls=":")
-        ax.annotate("f/f_os = √2", (np.sqrt(2.0), ax.get_ylim()[0]), xytext=(3, 4),
-                    textcoords="offset points", fontsize=7, color="0.3")
+        ax.annotate("f/f_os = √2", (np.sqrt(2.0), ax.get_ylim()[0]), xytext=(3, 4), textcoords="offset points", fontsize=7, color="0.3")
         ax.set_xlim(r[0], r[-1])
         ax.set_ylim(-50, 45)
         ax.set_xlabel("Frequency ratio f / f_os [-]")
@@ -83,9 +97,11 @@ def sdof_family(results: dict) -> Figure:
         ax.legend(loc="upper right", ncols=2)
 
     fig.svg = render(fig.id, draw)
-    fig.columns = [Series("frequency_ratio", r)] + [
-        Series(f"T_F_dB_zeta_{c['damping_ratio']:g}", c["transmissibility_db"]) for c in fam["curves"]
-    ] + [Series("T_F_dB_design", fam["design_transmissibility_db"])]
+    fig.columns = (
+        [Series("frequency_ratio", r)]
+        + [Series(f"T_F_dB_zeta_{c['damping_ratio']:g}", c["transmissibility_db"]) for c in fam["curves"]]
+        + [Series("T_F_dB_design", fam["design_transmissibility_db"])]
+    )
     return fig
 
 
@@ -97,9 +113,11 @@ def sdof_spectrum(results: dict) -> Figure:
     fig = Figure(
         id="sdof-spectrum",
         title="SDOF force transmissibility of the design",
-        caption=(f"Force transmissibility of the design (rigid slab, f_os = {d['slab_resonance_hz']:.2f} Hz) "
-                 f"and its high-frequency asymptote (eq. {eq}). Insertion loss re rigid mounting is the negative "
-                 "of this curve."),
+        caption=(
+            f"Force transmissibility of the design (rigid slab, f_os = {d['slab_resonance_hz']:.2f} Hz) "
+            f"and its high-frequency asymptote (eq. {eq}). Insertion loss re rigid mounting is the negative "
+            "of this curve."
+        ),
     )
 
     def draw(f, ax):
@@ -117,8 +135,11 @@ def sdof_spectrum(results: dict) -> Figure:
         ax.legend(loc="lower left")
 
     fig.svg = render(fig.id, draw)
-    fig.columns = [Series("frequency_hz", s["frequency_hz"]), Series("sdof_transmissibility_db", s["sdof_transmissibility_db"]),
-                   Series(f"asymptote_eq_{eq}_db", s["sdof_asymptote_db"])]
+    fig.columns = [
+        Series("frequency_hz", s["frequency_hz"]),
+        Series("sdof_transmissibility_db", s["sdof_transmissibility_db"]),
+        Series(f"asymptote_eq_{eq}_db", s["sdof_asymptote_db"]),
+    ]
     return fig
 
 
@@ -144,10 +165,12 @@ def field_insertion_loss(results: dict) -> Figure | None:
     fig = Figure(
         id="field-insertion-loss",
         title="Field case: predicted SDOF insertion loss in one-third-octave bands",
-        caption=("SDOF insertion loss (eq. 2.49, viscous damping, energy average over each one-third-octave band of "
-                 f"IEC 61260-1) at the measured resonance {fld['resonance_hz']:g} Hz, for the laboratory pad damping, the "
-                 "damping inferred from the measured insertion loss at resonance and the damping the source states. "
-                 "Markers: values stated in the source text (no measured curve is quoted; none is invented)."),
+        caption=(
+            "SDOF insertion loss (eq. 2.49, viscous damping, energy average over each one-third-octave band of "
+            f"IEC 61260-1) at the measured resonance {fld['resonance_hz']:g} Hz, for the laboratory pad damping, the "
+            "damping inferred from the measured insertion loss at resonance and the damping the source states. "
+            "Markers: values stated in the source text (no measured curve is quoted; none is invented)."
+        ),
     )
     colors = ["#2e86c1", "#5dade2", DESIGN_COLOR, "#7d3c98", "#117a65"]
 
@@ -156,8 +179,13 @@ def field_insertion_loss(results: dict) -> Figure | None:
         for i, c in enumerate(b["curves"]):
             ax.semilogx(x, c["insertion_loss_db"], "-o", ms=2.5, color=colors[i % len(colors)], label=c["label"])
         if "measured_insertion_loss_at_resonance_db" in st:
-            ax.plot([fld["resonance_hz"]], [st["measured_insertion_loss_at_resonance_db"]], "k*", ms=11,
-                    label=f"stated: {st['measured_insertion_loss_at_resonance_db']:g} dB at resonance (§3.8)")
+            ax.plot(
+                [fld["resonance_hz"]],
+                [st["measured_insertion_loss_at_resonance_db"]],
+                "k*",
+                ms=11,
+                label=f"stated: {st['measured_insertion_loss_at_resonance_db']:g} dB at resonance (§3.8)",
+            )
         ax.axhline(0.0, color="k", lw=0.6)
         ax.set_xlabel("One-third-octave band [Hz]")
         ax.set_ylabel("Insertion loss [dB]")
@@ -166,10 +194,13 @@ def field_insertion_loss(results: dict) -> Figure | None:
 
     fig.svg = render(fig.id, draw)
     fig.columns = [Series("band_nominal_hz", b["nominal_hz"]), Series("band_center_hz", b["center_hz"])] + [
-        Series(f"IL_dB_{c['label']}", c["insertion_loss_db"]) for c in b["curves"]]
+        Series(f"IL_dB_{c['label']}", c["insertion_loss_db"]) for c in b["curves"]
+    ]
     if "measured_insertion_loss_at_resonance_db" in st:
-        fig.columns += [Series("stated_frequency_hz", [fld["resonance_hz"]]),
-                        Series("stated_insertion_loss_db", [st["measured_insertion_loss_at_resonance_db"]])]
+        fig.columns += [
+            Series("stated_frequency_hz", [fld["resonance_hz"]]),
+            Series("stated_insertion_loss_db", [st["measured_insertion_loss_at_resonance_db"]]),
+        ]
     return fig
 
 
@@ -182,9 +213,11 @@ def field_claim(results: dict) -> Figure | None:
     fig = Figure(
         id="field-8-vs-25",
         title="§4 claim: advantage of an 8 Hz over a 25 Hz slab",
-        caption=("IL(f_os = 8 Hz) − IL(f_os = 25 Hz) of the SDOF model in one-third-octave bands, both designs with the "
-                 "same damping, for viscous (solid lines) and solid (dashed) damping. Shaded: the 5–10 dB the 1975 "
-                 "report claims (§4); dotted lines: the 31.5–125 Hz bands."),
+        caption=(
+            "IL(f_os = 8 Hz) − IL(f_os = 25 Hz) of the SDOF model in one-third-octave bands, both designs with the "
+            "same damping, for viscous (solid lines) and solid (dashed) damping. Shaded: the 5–10 dB the 1975 "
+            "report claims (§4); dotted lines: the 31.5–125 Hz bands."
+        ),
     )
 
     def draw(f, ax):
@@ -201,7 +234,8 @@ def field_claim(results: dict) -> Figure | None:
 
     fig.svg = render(fig.id, draw)
     fig.columns = [Series("band_nominal_hz", claims[0]["bands_nominal_hz"])] + [
-        Series(f"dIL_dB_{c['model']}", c["difference_db"]) for c in claims]
+        Series(f"dIL_dB_{c['model']}", c["difference_db"]) for c in claims
+    ]
     return fig
 
 
@@ -214,8 +248,10 @@ def passage_figure(results: dict) -> Figure | None:
     fig = Figure(
         id="passage-frequencies",
         title="Static-load passage frequencies against the resonance",
-        caption=(f"Car, neighbouring-truck-pair and axle passage frequencies (V/length, §3.7, Fig. 3.13) for each passby "
-                 f"speed, and the resonance {f0:.3g} Hz with the ±1/3-octave window used by the check."),
+        caption=(
+            f"Car, neighbouring-truck-pair and axle passage frequencies (V/length, §3.7, Fig. 3.13) for each passby "
+            f"speed, and the resonance {f0:.3g} Hz with the ±1/3-octave window used by the check."
+        ),
     )
 
     def draw(f, ax):
@@ -235,7 +271,8 @@ def passage_figure(results: dict) -> Figure | None:
 
     fig.svg = render(fig.id, draw)
     fig.columns = [Series("speed_m_per_s", [p["speed_m_per_s"] for p in pas["passbys"]])] + [
-        Series(f"{k}_hz", [p[k] for p in pas["passbys"]]) for k in ("car", "truck_pair", "axle")]
+        Series(f"{k}_hz", [p[k] for p in pas["passbys"]]) for k in ("car", "truck_pair", "axle")
+    ]
     return fig
 
 
@@ -252,10 +289,14 @@ def static_deflection(results: dict) -> Figure | None:
         ax.set_ylabel("Rail deflection [mm]")
         ax.invert_yaxis()
 
-    return _simple("static-influence", "Static rail deflection under one wheel",
-                   f"Deflection line of the rail under one static wheel load ({st['wheel_load_n'] / 1e3:.3g} kN): {st['model']}. "
-                   "The train's deflection is the superposition of these lines at every axle.",
-                   draw, [Series("x_m", inf["x_m"]), Series("deflection_m_per_n", inf["deflection_m_per_n"])])
+    return _simple(
+        "static-influence",
+        "Static rail deflection under one wheel",
+        f"Deflection line of the rail under one static wheel load ({st['wheel_load_n'] / 1e3:.3g} kN): {st['model']}. "
+        "The train's deflection is the superposition of these lines at every axle.",
+        draw,
+        [Series("x_m", inf["x_m"]), Series("deflection_m_per_n", inf["deflection_m_per_n"])],
+    )
 
 
 @dataclass(frozen=True)

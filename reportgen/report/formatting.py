@@ -85,6 +85,8 @@ def csv_number(x) -> str:
 
 def csv_table(header: list[str], rows: list[list]) -> str:
     """CSV text of a table: text cells through :func:`csv_name`, numbers through :func:`csv_number`."""
+
     def cell(v) -> str:
         return csv_name(v) if isinstance(v, str) else csv_number(v)
+
     return "\n".join([",".join(csv_name(h) for h in header)] + [",".join(cell(v) for v in row) for row in rows]) + "\n"

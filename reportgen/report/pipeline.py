@@ -102,8 +102,10 @@ def font_css() -> str:
     ]
     css = []
     for fname, weight, style in faces:
-        css.append(f"@font-face {{ font-family: 'Report Sans'; src: url('{(ttf / fname).as_uri()}');"
-                   f" font-weight: {weight}; font-style: {style}; }}")
+        css.append(
+            f"@font-face {{ font-family: 'Report Sans'; src: url('{(ttf / fname).as_uri()}');"
+            f" font-weight: {weight}; font-style: {style}; }}"
+        )
     css.append(f"@font-face {{ font-family: 'Report Mono'; src: url('{(ttf / 'DejaVuSansMono.ttf').as_uri()}'); }}")
     return "\n".join(css)
 
@@ -193,8 +195,16 @@ def atomic_write_text(path: Path, text: str) -> None:
         raise
 
 
-def publish(out: Path, *, render_html: Callable[[bool], str], figures: list, results: dict, scenario_text: str,
-            data: Mapping[str, str] | None = None, copies: Mapping[str, str] | None = None) -> dict[str, Any]:
+def publish(
+    out: Path,
+    *,
+    render_html: Callable[[bool], str],
+    figures: list,
+    results: dict,
+    scenario_text: str,
+    data: Mapping[str, str] | None = None,
+    copies: Mapping[str, str] | None = None,
+) -> dict[str, Any]:
     """Render and write one report into ``out`` atomically; returns a summary.
 
     ``render_html(for_pdf)`` gives the report's HTML (screen, or paged for the PDF);

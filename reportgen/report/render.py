@@ -25,8 +25,19 @@ from reportgen.report.pipeline import (
     template_env,
 )
 
-__all__ = ["TEMPLATE_DIR", "OutputError", "atomic_directory", "atomic_write_text", "render_html", "render_pdf",
-           "render_report", "report_date", "results_json", "sections_for"]
+__all__ = [
+    "TEMPLATE_DIR",
+    "OutputError",
+    "atomic_directory",
+    "atomic_write_text",
+    "render_html",
+    "render_pdf",
+    "render_report",
+    "report_date",
+    "results_json",
+    "sections_for",
+]
+
 
 def sections_for(results: dict) -> list[dict[str, str]]:
     """Report sections in order (id, title, template) for the models present."""
@@ -54,11 +65,13 @@ def sections_for(results: dict) -> list[dict[str, str]]:
         sec["number"] = str(i)
     return s
 
+
 def design_view(sc, results: dict, figs: list | None = None) -> dict[str, Any]:
     """The design report's view (reportgen.report.view), with its figures by registry slot."""
-    v: dict[str, Any] = {"head": view.head(sc, kind="design", title_suffix="floating-track design report",
-                                          kicker="design report"),
-                         "figures": figmod.by_slot(figs or [], figmod.SLOTS)}
+    v: dict[str, Any] = {
+        "head": view.head(sc, kind="design", title_suffix="floating-track design report", kicker="design report"),
+        "figures": figmod.by_slot(figs or [], figmod.SLOTS),
+    }
     v["summary"] = view.summary_view(results)
     models = results["models"]
     if "sdof" in models:
@@ -75,11 +88,11 @@ def design_view(sc, results: dict, figs: list | None = None) -> dict[str, Any]:
         v["field"] = view.field_view(results)
     return v
 
+
 def render_html(sc, results: dict, figs: list, scenario_text: str, *, for_pdf: bool) -> str:
     """The report as HTML. ``for_pdf`` adds the paged-media stylesheet and fonts."""
     tmpl = template_env().get_template("report.html.j2")
     return tmpl.render(
-
         v=design_view(sc, results, figs),
         r=results,
         figure_list=figs,
@@ -90,8 +103,14 @@ def render_html(sc, results: dict, figs: list, scenario_text: str, *, for_pdf: b
         scenario_text=scenario_text,
     )
 
+
 def render_report(sc, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
     """Render every output of a report into ``out`` atomically. Returns a summary."""
     figs = figmod.build_all(results)
-    return publish(out, render_html=lambda for_pdf: render_html(sc, results, figs, scenario_text, for_pdf=for_pdf),
-                   figures=figs, results=results, scenario_text=scenario_text)
+    return publish(
+        out,
+        render_html=lambda for_pdf: render_html(sc, results, figs, scenario_text, for_pdf=for_pdf),
+        figures=figs,
+        results=results,
+        scenario_text=scenario_text,
+    )

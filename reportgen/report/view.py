@@ -41,8 +41,15 @@ def _cross_mode_rows(d: dict) -> list[dict[str, Any]]:
     rows = []
     for m, c in enumerate(d["cross_mode_cutoffs_hz"][:6], start=1):
         n = 1 if m == 1 else (m - 1 if m >= 3 and m - 2 < len(f1975) else None)
-        rows.append({"mode": m, "note": {1: " (translation)", 2: " (rocking)"}.get(m, ""), "exact_hz": c,
-                     "formula_hz": None if n is None else f1975[n - 1], "n": n})
+        rows.append(
+            {
+                "mode": m,
+                "note": {1: " (translation)", 2: " (rocking)"}.get(m, ""),
+                "exact_hz": c,
+                "formula_hz": None if n is None else f1975[n - 1],
+                "n": n,
+            }
+        )
     return rows
 
 
@@ -60,11 +67,18 @@ def slab_view(sc, r: dict) -> dict[str, Any]:
         exact = ob["exact_db"][i]
         light = ob["light_damping_1975_db"][i]
         light = light if light > -200 else None  # below -200 dB: eq. 2.29 not evaluated in this band
-        octave.append({"nominal_hz": b, "exact_db": exact, "light_db": light, "light_delta_db": _delta(light, exact),
-                       "nonres_db": ob["nonresonant_1975_db"][i],
-                       "nonres_delta_db": ob["nonresonant_1975_db"][i] - exact,
-                       "chained_db": ob["nonresonant_chained_db"][i],
-                       "chained_delta_db": ob["nonresonant_chained_db"][i] - exact})
+        octave.append(
+            {
+                "nominal_hz": b,
+                "exact_db": exact,
+                "light_db": light,
+                "light_delta_db": _delta(light, exact),
+                "nonres_db": ob["nonresonant_1975_db"][i],
+                "nonres_delta_db": ob["nonresonant_1975_db"][i] - exact,
+                "chained_db": ob["nonresonant_chained_db"][i],
+                "chained_delta_db": ob["nonresonant_chained_db"][i] - exact,
+            }
+        )
     sdof_nominal = list(so["nominal_hz"])
     vs_sdof = []
     for i, b in enumerate(ob["nominal_hz"]):
@@ -89,9 +103,13 @@ def summary_view(r: dict) -> dict[str, Any]:
     """Design summary: self-weight deflection in mm, the failed checks and their counts, the SDOF equation."""
     d = r["derived"]
     failed = [c for c in r["checks"] if not c["passed"]]
-    return {"static_deflection_self_weight_mm": d["static_deflection_self_weight_m"] * 1000,
-            "failed_checks": failed, "n_failed": len(failed), "n_checks": len(r["checks"]),
-            "sdof_equation": "2.47" if d["support_damping_model"].startswith("solid") else "2.49"}
+    return {
+        "static_deflection_self_weight_mm": d["static_deflection_self_weight_m"] * 1000,
+        "failed_checks": failed,
+        "n_failed": len(failed),
+        "n_checks": len(r["checks"]),
+        "sdof_equation": "2.47" if d["support_damping_model"].startswith("solid") else "2.49",
+    }
 
 
 def sdof_view(r: dict) -> dict[str, Any]:
@@ -99,8 +117,15 @@ def sdof_view(r: dict) -> dict[str, Any]:
     fos = r["derived"]["slab_resonance_hz"]
     summary = [{**row, "f_over_fos": row["frequency_hz"] / fos} for row in r["sdof"]["summary"]]
     tb = r["bands"]["third_octave"]
-    bands = [{"nominal_hz": tb["nominal_hz"][i], "lower_hz": tb["lower_hz"][i], "upper_hz": tb["upper_hz"][i],
-              "il_db": tb["sdof_insertion_loss_db"][i]} for i in range(len(tb["nominal_hz"]))]
+    bands = [
+        {
+            "nominal_hz": tb["nominal_hz"][i],
+            "lower_hz": tb["lower_hz"][i],
+            "upper_hz": tb["upper_hz"][i],
+            "il_db": tb["sdof_insertion_loss_db"][i],
+        }
+        for i in range(len(tb["nominal_hz"]))
+    ]
     half = (len(bands) + 1) // 2
     pairs = [(bands[i], bands[i + half] if i + half < len(bands) else None) for i in range(half)]
     return {"summary": summary, "band_pairs": pairs}
@@ -111,10 +136,14 @@ def static_view(r: dict) -> dict[str, Any]:
     st = r["static"]
     out: dict[str, Any] = {}
     if "wheel_load_n" in st:
-        out.update(wheel_load_kn=st["wheel_load_n"] / 1000, single_wheel_deflection_mm=st["single_wheel_deflection_m"] * 1000,
-                   max_rail_deflection_mm=st["max_rail_deflection_m"] * 1000, n_axles=len(st["axle_positions_m"]),
-                   max_sagging_moment_kn_m=st["max_sagging_moment_n_m"] / 1000,
-                   max_hogging_moment_kn_m=st["max_hogging_moment_n_m"] / 1000)
+        out.update(
+            wheel_load_kn=st["wheel_load_n"] / 1000,
+            single_wheel_deflection_mm=st["single_wheel_deflection_m"] * 1000,
+            max_rail_deflection_mm=st["max_rail_deflection_m"] * 1000,
+            n_axles=len(st["axle_positions_m"]),
+            max_sagging_moment_kn_m=st["max_sagging_moment_n_m"] / 1000,
+            max_hogging_moment_kn_m=st["max_hogging_moment_n_m"] / 1000,
+        )
     if "max_rail_stress_pa" in st:
         out["max_rail_stress_mpa"] = st["max_rail_stress_pa"] / 1e6
     return out
@@ -124,10 +153,18 @@ def ties_view(r: dict) -> dict[str, Any]:
     """Floating-tie section: the first six exact cross-mode resonances and the octave table of the
     exact model against eq. 2.58 as published and corrected (Δ = approximation − exact)."""
     ob = r["slab"]["octave_bands"]
-    rows = [{"nominal_hz": b, "exact_db": ob["exact_db"][i], "eq_2_58_db": ob["eq_2_58_db"][i],
-             "eq_2_58_delta_db": ob["eq_2_58_db"][i] - ob["exact_db"][i], "eq_2_57_db": ob["eq_2_58_corrected_db"][i],
-             "eq_2_57_delta_db": ob["eq_2_58_corrected_db"][i] - ob["exact_db"][i],
-             "insertion_loss_db": ob["insertion_loss_db"][i]} for i, b in enumerate(ob["nominal_hz"])]
+    rows = [
+        {
+            "nominal_hz": b,
+            "exact_db": ob["exact_db"][i],
+            "eq_2_58_db": ob["eq_2_58_db"][i],
+            "eq_2_58_delta_db": ob["eq_2_58_db"][i] - ob["exact_db"][i],
+            "eq_2_57_db": ob["eq_2_58_corrected_db"][i],
+            "eq_2_57_delta_db": ob["eq_2_58_corrected_db"][i] - ob["exact_db"][i],
+            "insertion_loss_db": ob["insertion_loss_db"][i],
+        }
+        for i, b in enumerate(ob["nominal_hz"])
+    ]
     return {"cross_mode_resonances_hz": r["derived"]["tie_cross_mode_resonances_hz"][:6], "octave": rows}
 
 
@@ -136,10 +173,17 @@ def excitation_view(r: dict) -> dict[str, Any]:
     b = r["excitation"].get("bands")
     if not b:
         return {"bands": []}
-    return {"bands": [{"nominal_hz": f, "rail_force_db": b["rail_force_db_re_1n"][i],
-                       "sdof_floor_force_db": b["sdof_floor_force_db_re_1n"][i],
-                       "integrated_floor_force_db": b["integrated_floor_force_db_re_1n_per_m"][i]}
-                      for i, f in enumerate(b["nominal_hz"])]}
+    return {
+        "bands": [
+            {
+                "nominal_hz": f,
+                "rail_force_db": b["rail_force_db_re_1n"][i],
+                "sdof_floor_force_db": b["sdof_floor_force_db_re_1n"][i],
+                "integrated_floor_force_db": b["integrated_floor_force_db_re_1n_per_m"][i],
+            }
+            for i, f in enumerate(b["nominal_hz"])
+        ]
+    }
 
 
 #: A one-third-octave band is "the resonance band" when its nominal centre lies within
@@ -159,14 +203,23 @@ def field_view(r: dict) -> dict[str, Any]:
     f = r["field"]
     st = f["stated"]
     sdc = f.get("stated_damping_check")
-    readings = [{"method": m, "label": label, "adopted": m == f.get("adopted_method"),
-                 "zeta": f["inferred_damping_ratio"][m] if "inferred_damping_ratio" in f else None,
-                 "eta": f.get("inferred_loss_factor", {}).get(m),
-                 "il_for_stated_db": None if sdc is None else sdc["insertion_loss_db_for_stated"][m]}
-                for m, label in _FIELD_READINGS]
-    out: dict[str, Any] = {"readings": readings, "stated_damping_ratio": st.get("stated_damping_ratio", 0),
-                           "claims_s3_9": [c for c in f["claims"] if c["id"] == "s3_9_effective_above_25_hz"],
-                           "claims_s4": [c for c in f["claims"] if c["id"] == "s4_8_hz_vs_25_hz"]}
+    readings = [
+        {
+            "method": m,
+            "label": label,
+            "adopted": m == f.get("adopted_method"),
+            "zeta": f["inferred_damping_ratio"][m] if "inferred_damping_ratio" in f else None,
+            "eta": f.get("inferred_loss_factor", {}).get(m),
+            "il_for_stated_db": None if sdc is None else sdc["insertion_loss_db_for_stated"][m],
+        }
+        for m, label in _FIELD_READINGS
+    ]
+    out: dict[str, Any] = {
+        "readings": readings,
+        "stated_damping_ratio": st.get("stated_damping_ratio", 0),
+        "claims_s3_9": [c for c in f["claims"] if c["id"] == "s3_9_effective_above_25_hz"],
+        "claims_s4": [c for c in f["claims"] if c["id"] == "s4_8_hz_vs_25_hz"],
+    }
     if sdc is not None:
         every = len([x for x in sdc["rounds_to_stated"].values() if x]) == 3
         out["rounding_phrase"] = "every reading gives" if every else "some readings give"
@@ -174,9 +227,17 @@ def field_view(r: dict) -> dict[str, Any]:
     if "bands" in f:
         nominal = list(f["bands"]["nominal_hz"])
         lo, hi = RESONANCE_BAND_WINDOW
-        out["band_rows"] = [{"nominal_hz": b, "highlight": lo < b / f["resonance_hz"] < hi,
-                             "insertion_loss_db": [c["insertion_loss_db"][i] for c in f["bands"]["curves"]]}
-                            for i, b in enumerate(nominal)]
-        out["lab_il_resonance_band_db"] = (f["bands"]["curves"][0]["insertion_loss_db"][nominal.index(FIELD_RESONANCE_BAND_HZ)]
-                                           if FIELD_RESONANCE_BAND_HZ in nominal else None)
+        out["band_rows"] = [
+            {
+                "nominal_hz": b,
+                "highlight": lo < b / f["resonance_hz"] < hi,
+                "insertion_loss_db": [c["insertion_loss_db"][i] for c in f["bands"]["curves"]],
+            }
+            for i, b in enumerate(nominal)
+        ]
+        out["lab_il_resonance_band_db"] = (
+            f["bands"]["curves"][0]["insertion_loss_db"][nominal.index(FIELD_RESONANCE_BAND_HZ)]
+            if FIELD_RESONANCE_BAND_HZ in nominal
+            else None
+        )
     return out

@@ -16,8 +16,7 @@ from reportgen.results.comparison import ComparisonResults
 from reportgen.results.design import DesignResults
 from reportgen.results.sweep import SweepResults
 
-__all__ = ["Check", "ComparisonResults", "DesignResults", "ResultsModel", "SweepResults", "dumps", "results_schema",
-           "validate_results"]
+__all__ = ["Check", "ComparisonResults", "DesignResults", "ResultsModel", "SweepResults", "dumps", "results_schema", "validate_results"]
 
 RESULTS_MODELS: tuple[type[ResultsModel], ...] = (DesignResults, ComparisonResults, SweepResults)
 

@@ -121,7 +121,8 @@ class Software(ResultsModel):
     version: Str = required("reportgen version")
     versions: dict[str, Str] = required(
         "versions of reportgen, python, numpy, scipy, matplotlib, weasyprint, pydyf, fonttools, jinja2, pint, pydantic, "
-        "pyyaml: everything that can change a number or a byte")
+        "pyyaml: everything that can change a number or a byte"
+    )
 
 
 class Check(ResultsModel):

@@ -48,9 +48,9 @@ class DesignSummary(ResultsModel):
     bands_nominal_hz: Reals = required("16, 31.5, 63, 125")
     sdof_transmissibility_octave_db: Reals = required("10 log10 of the band energy average of T_F² per band [dB]")
     integrated_force_exact_octave_db: Reals | None = required(
-        "band average of 10 log10 Π_F/S_q per band [dB re 1 m⁻²]; null without an exact model")
-    sdof_transmissibility_10_175_db: Real = required(
-        "10 log10 of the band energy average of T_F² over 10–175 Hz, analytic [dB]")
+        "band average of 10 log10 Π_F/S_q per band [dB re 1 m⁻²]; null without an exact model"
+    )
+    sdof_transmissibility_10_175_db: Real = required("10 log10 of the band energy average of T_F² over 10–175 Hz, analytic [dB]")
     integrated_force_10_175_db: OptReal = required("band-weighted exact Π_F/S_q over 10–175 Hz (§2.11) [dB re 1 m⁻²]")
     insertion_loss_exact_10_175_db: OptReal = required("exact insertion loss re rigid mounting over 10–175 Hz [dB]")
     max_rail_deflection_m: OptReal = required("static rail deflection (when the design has a train) [m]")
@@ -69,8 +69,8 @@ class DesignSpectra(ResultsModel):
     sdof_transmissibility_db: Reals = required("20 log10 T_F [dB]")
     integrated_force_exact_db: Reals | None = required("10 log10 Π_F/S_q, exact model [dB re 1 m⁻²]")
     per_mode_db: list[dict[str, Any]] = required(
-        "`mode`, `index`, `role` (`translation`, `rocking`), `db`: Π_Fn/S_q of the first two cross-modes "
-        "[dB re 1 m⁻²]")
+        "`mode`, `index`, `role` (`translation`, `rocking`), `db`: Π_Fn/S_q of the first two cross-modes [dB re 1 m⁻²]"
+    )
 
 
 class DesignEntry(ResultsModel):
@@ -84,8 +84,7 @@ class DesignEntry(ResultsModel):
     models: list[Str] = required("models computed for the design (as its own `results.json`)")
     has_exact_model: Bool = required("the design has a rail, hence the exact floating-slab or floating-tie model")
     frequency_overridden: Bool = required("the comparison's grid replaced the design's own")
-    metrics: dict[str, Any] = required(
-        "the design's `metrics` (`reportgen.analysis.metrics.METRICS`, plus `failed_checks`)")
+    metrics: dict[str, Any] = required("the design's `metrics` (`reportgen.analysis.metrics.METRICS`, plus `failed_checks`)")
     summary: DesignSummary = required("single numbers")
     checks: list[rb.Check] = required("the design's checks")
     spectra: DesignSpectra = required("spectra")
@@ -100,7 +99,8 @@ class Rank(ResultsModel):
     label: Str = required("design label")
     basis: Str = required(
         "`exact`: by `pi_f_10_175_db`; `sdof`: designs without an exact model, by `sdof_transmissibility_10_175_db`, "
-        "ranked after every exact one")
+        "ranked after every exact one"
+    )
     metric: Str = required("the metric ranked by")
     value_db: Real = required("its value [dB]")
     above_best_db: Real = required("re the best of the same basis [dB]")
@@ -129,10 +129,12 @@ class InsertionLoss(ResultsModel):
     weighted_range_hz: Reals = required("[10, 175] [Hz]")
     re_rigid: list[InsertionLossRow] = required("per design, re rigid mounting [dB]")
     re_reference: list[InsertionLossRow] = required(
-        "the same keys for every design but the reference, IL of the design re the reference [dB]")
+        "the same keys for every design but the reference, IL of the design re the reference [dB]"
+    )
     spectra: dict[str, Any] | None = required(
         "when all designs share one grid: `frequency_hz` and `re_reference` (`name`, `label`, `sdof_db`, `exact_db` "
-        "on the grid) [dB]; else null")
+        "on the grid) [dB]; else null"
+    )
 
 
 class ComparisonResults(ResultsModel):
@@ -149,12 +151,11 @@ class ComparisonResults(ResultsModel):
     insertion_loss: InsertionLoss = required("insertion loss between designs")
     conclusion: list[Str] = required(
         "generated sentences: the ranking, how designs without an exact model were ranked, the SDOF-versus-exact "
-        "discrepancy (§2.9), and the checks each design fails")
+        "discrepancy (§2.9), and the checks each design fails"
+    )
     _design_results: dict[str, DesignResults] = PrivateAttr(default_factory=dict)
 
     @property
     def design_results(self) -> dict[str, DesignResults]:
         """Each design's complete results (name -> results), as its own design report's; not serialised."""
         return self._design_results
-
-

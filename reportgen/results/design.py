@@ -41,8 +41,7 @@ class Derived(ResultsModel):
     support_damping_model: Str = required("solid (eq. 2.47) / viscous (eq. 2.49) [from a frequency table (§4)]")
     support_loss_factor_at_resonance: Real = required("δ_s at f_os (eq. 2.48: 2ζ_s for viscous)")
     support_damping_ratio_at_resonance: Real = required("ζ_s at f_os")
-    static_deflection_self_weight_m: Real = required(
-        "g/ω_os², deflection of the supports under the slab's own weight [m]")
+    static_deflection_self_weight_m: Real = required("g/ω_os², deflection of the supports under the slab's own weight [m]")
     sdof_peak_transmissibility_db: Real = required("max of 20 log10 T_F (SDOF) [dB]")
     sdof_peak_frequency_hz: Real = required("where it occurs [Hz]")
     sdof_unity_crossing_hz: Real = required("√2 f_os, above which the SDOF model isolates [Hz]")
@@ -56,21 +55,19 @@ class Derived(ResultsModel):
     slab_bending_stiffness_n_m: OptReal = optional("D [N m] (slab only)")
     fastener_stiffness_per_length_n_per_m2: OptReal = optional("K_r [N/m²]")
     cross_mode_cutoffs_hz: Reals | None = optional(
-        "exact cut-on frequencies of every strip mode, ascending, both rigid modes included [Hz] (slab only)")
+        "exact cut-on frequencies of every strip mode, ascending, both rigid modes included [Hz] (slab only)"
+    )
     cross_mode_cutoffs_1975_hz: Reals | None = optional("eq. 2.6, n = 1…4 [Hz] (slab only)")
     psi_y0_at_kx0: Reals | None = optional("ψ_n(y₀) of the first 5 strip modes at k_x = 0")
     coincidence_hz: Reals | None = optional(
-        "exact coincidence frequencies of the rail and the first slab mode (eq. C.16), empty if none "
-        "(always empty for ties) [Hz]")
-    coincidence_rocking_hz: Reals | None = optional(
-        "the same with the rocking mode, which the 1975 model omits [Hz] (slab only)")
+        "exact coincidence frequencies of the rail and the first slab mode (eq. C.16), empty if none (always empty for ties) [Hz]"
+    )
+    coincidence_rocking_hz: Reals | None = optional("the same with the rocking mode, which the 1975 model omits [Hz] (slab only)")
     coincidence_hz_1975: OptReal = optional("the 1975 approximate condition, or null [Hz] (slab only)")
     light_damping_ratio: OptReal = optional("damping/coupling ratio of eq. 2.29's premise (slab only)")
     light_damping_valid: Bool | None = optional("eq. 2.29's premise holds (slab only)")
-    nonresonant_valid_range_hz: Reals | None = optional(
-        "where eq. 2.37 and ω_os < ω < ω_or hold [Hz] (slab only)")
-    integrated_force_10_175_hz_db: OptReal = optional(
-        "band average of exact Π_F/S_q over 10–175 Hz (§2.11) [dB re 1 m⁻²]")
+    nonresonant_valid_range_hz: Reals | None = optional("where eq. 2.37 and ω_os < ω < ω_or hold [Hz] (slab only)")
+    integrated_force_10_175_hz_db: OptReal = optional("band average of exact Π_F/S_q over 10–175 Hz (§2.11) [dB re 1 m⁻²]")
     insertion_loss_10_175_hz_db: OptReal = optional("the same, rigid-mounting reference minus design [dB]")
     peak_integrated_force_db: OptReal = optional("maximum of the exact Π_F/S_q on the grid [dB re 1 m⁻²]")
     peak_integrated_force_hz: OptReal = optional("where it occurs [Hz]")
@@ -88,11 +85,13 @@ class Derived(ResultsModel):
     mass_per_length_for_target_kg_per_m: OptReal = optional("copy of `static.mass_per_length_for_target_kg_per_m` [kg/m]")
     passage_frequencies_hz: list[dict[str, Real]] | None = optional(
         "one entry per passby: `speed_m_per_s`, `car`, `truck_pair`, `axle` [Hz] (§3.7: V/car length, "
-        "V/neighbouring-truck distance, V/axle spacing)")
+        "V/neighbouring-truck distance, V/axle spacing)"
+    )
     inferred_damping_ratio: OptReal = optional(
         "fraction of critical damping inferred from `field.measured_insertion_loss_at_resonance_db` with the SDOF "
         "model (eq. 2.49), energy-averaged over the one-third-octave band centred on the resonance (the reading "
-        "adopted, because the measurement is a one-third-octave band level)")
+        "adopted, because the measurement is a one-third-octave band level)"
+    )
 
 
 class Spectra(ResultsModel):
@@ -100,21 +99,21 @@ class Spectra(ResultsModel):
 
     frequency_hz: Reals = required("the scenario's frequency grid [Hz]")
     sdof_damping: Reals = required("the loss factor (solid) or damping ratio (viscous) used at each frequency")
-    sdof_transmissibility_db: Reals = required(
-        "20 log10 T_F of the SDOF model with the design's damping (eq. 2.47/2.49) [dB]")
+    sdof_transmissibility_db: Reals = required("20 log10 T_F of the SDOF model with the design's damping (eq. 2.47/2.49) [dB]")
     sdof_insertion_loss_db: Reals = required("−20 log10 T_F [dB]")
     sdof_asymptote_db: Reals = required("eq. 2.50 (solid) or 2.51 (viscous) [dB]")
     integrated_force_exact_db: Reals | None = optional("exact Π_F/S_q, all modes [dB re 1 m⁻²]")
     integrated_force_rigid_mount_db: Reals | None = optional(
-        "reference: the rail and fasteners on a slab bonded to the floor [dB re 1 m⁻²]")
+        "reference: the rail and fasteners on a slab bonded to the floor [dB re 1 m⁻²]"
+    )
     insertion_loss_exact_db: Reals | None = optional("exact insertion loss re rigid mounting = rigid − exact [dB]")
     integrated_force_light_damping_1975_db: Reals | None = optional("eq. 2.29, modes n = 1–4 [dB re 1 m⁻²] (slab)")
     integrated_force_light_damping_mode1_1975_db: Reals | None = optional("eq. 2.29, mode 1 [dB re 1 m⁻²] (slab)")
     integrated_force_nonresonant_1975_db: Reals | None = optional(
-        "eq. 2.39 with its dimension repaired (÷ L², errata S-5) [dB re 1 m⁻²] (slab)")
+        "eq. 2.39 with its dimension repaired (÷ L², errata S-5) [dB re 1 m⁻²] (slab)"
+    )
     integrated_force_nonresonant_as_printed_1975_db: Reals | None = optional("eq. 2.39 as printed (slab)")
-    integrated_force_nonresonant_chained_db: Reals | None = optional(
-        "eq. 2.34/2.35 integrated exactly [dB re 1 m⁻²] (slab)")
+    integrated_force_nonresonant_chained_db: Reals | None = optional("eq. 2.34/2.35 integrated exactly [dB re 1 m⁻²] (slab)")
     integrated_force_eq_2_54_db: Reals | None = optional("eq. 2.54 [dB re 1 m⁻²] (slab)")
     nonresonant_valid: list[Bool] | None = optional("where the non-resonant approximation holds (slab)")
     rail_receptance_m_per_n: Reals | None = optional("|ξ(0)/q| of the coupled system [m/N]")
@@ -127,8 +126,7 @@ class Spectra(ResultsModel):
     radiated_power_per_force_db: Reals | None = optional("eq. 2.46 with σ_rad = 1 [dB re 1 W/N²] (slab)")
     integrated_force_eq_2_58_db: Reals | None = optional("ties: eq. 2.58 ÷ L² [dB re 1 m⁻²]")
     integrated_force_eq_2_58_corrected_db: Reals | None = optional("ties: eq. 2.58 corrected ÷ L² [dB re 1 m⁻²]")
-    integrated_force_eq_2_57_with_rocking_db: Reals | None = optional(
-        "ties: eq. 2.57 with the rocking mode ÷ L² [dB re 1 m⁻²]")
+    integrated_force_eq_2_57_with_rocking_db: Reals | None = optional("ties: eq. 2.57 with the rocking mode ÷ L² [dB re 1 m⁻²]")
     integrated_force_eq_2_59_db: Reals | None = optional("ties: eq. 2.59 ÷ L² [dB re 1 m⁻²]")
 
 
@@ -137,27 +135,26 @@ class Sdof(ResultsModel):
 
     asymptote_equation: Literal["2.50", "2.51"] = required('"2.50" or "2.51"')
     summary: list[dict[str, Any]] = required(
-        "`frequency_hz`, `transmissibility_db`, `insertion_loss_db`, `at_resonance` at 8, 16, 31.5, 63, 125, 250 Hz "
-        "and f_os")
+        "`frequency_hz`, `transmissibility_db`, `insertion_loss_db`, `at_resonance` at 8, 16, 31.5, 63, 125, 250 Hz and f_os"
+    )
     family: Table = required(
-        "`frequency_ratio` (f/f_os), `curves` (`damping_ratio`, `transmissibility_db`), "
-        "`design_transmissibility_db` — Fig. 1.2 analogue")
+        "`frequency_ratio` (f/f_os), `curves` (`damping_ratio`, `transmissibility_db`), `design_transmissibility_db` — Fig. 1.2 analogue"
+    )
 
 
 class Bands(ResultsModel):
     """IEC 61260-1 bands inside the grid."""
 
     third_octave: Table = required(
-        "`nominal_hz`, `center_hz`, `lower_hz`, `upper_hz` and `sdof_insertion_loss_db`: −10 log10 of the band "
-        "energy average of T_F²")
+        "`nominal_hz`, `center_hz`, `lower_hz`, `upper_hz` and `sdof_insertion_loss_db`: −10 log10 of the band energy average of T_F²"
+    )
     octave: Table = required("the same for octave bands")
 
 
 class Slab(ResultsModel):
     """The exact model's detail (floating slab or floating ties)."""
 
-    per_mode_db: list[dict[str, Any]] | None = optional(
-        "per strip mode: `mode`, `index`, `db` (Π_Fn/S_q), `share_at_100_hz` (full runs)")
+    per_mode_db: list[dict[str, Any]] | None = optional("per strip mode: `mode`, `index`, `db` (Π_Fn/S_q), `share_at_100_hz` (full runs)")
     rest_modes_db: Reals | None = optional("Π_F/S_q of the modes not listed [dB re 1 m⁻²]")
     dispersion: Table | None = optional("data of the dispersion figure (slab)")
     mode_shapes: Table | None = optional("data of the mode-shape figure (slab)")
@@ -172,10 +169,8 @@ class Slab(ResultsModel):
 class Ties(ResultsModel):
     """Floating ties only (§2.10)."""
 
-    smeared: Table = required("the smeared plate: `rho_s_kg_per_m2`, `d_y_n_m`, `k_s_n_per_m3`, `width_m`, "
-                              "`spacing_m`, `tie_width_m`")
-    claim_second_factor: Table = required("the 1975 claim about eq. 2.59's second factor: `value`, `correct_value`, "
-                                          "`holds`, `text`")
+    smeared: Table = required("the smeared plate: `rho_s_kg_per_m2`, `d_y_n_m`, `k_s_n_per_m3`, `width_m`, `spacing_m`, `tie_width_m`")
+    claim_second_factor: Table = required("the 1975 claim about eq. 2.59's second factor: `value`, `correct_value`, `holds`, `text`")
 
 
 class Excitation(ResultsModel):
@@ -192,7 +187,8 @@ class Excitation(ResultsModel):
     spectra: Table = required(
         "`pi_f_over_phi_db` (dB re 1 N² s m⁻⁵, Φ_r one-sided per rad/m, S_q per rad/s), `pi_f1_over_phi_db`, "
         "`rail_force_psd_n2_per_hz`, `integrated_floor_force_n2_per_m2_hz`, `sdof_floor_force_psd_n2_per_hz` "
-        "(null outside the roughness data)")
+        "(null outside the roughness data)"
+    )
     bands: Table = required("1/3-octave levels dB re 1 N, and dB re 1 N/m for Π_F")
 
 
@@ -200,8 +196,7 @@ class Static(ResultsModel):
     """Static checks (with a train): rail on its fasteners on the slab on its supports."""
 
     support: Table | None = optional("pad and air stiffness per area [N/m³]")
-    mass_per_length_for_target_kg_per_m: OptReal = optional("mass per length that tunes the supports to "
-                                                         "`limits.target_resonance` [kg/m]")
+    mass_per_length_for_target_kg_per_m: OptReal = optional("mass per length that tunes the supports to `limits.target_resonance` [kg/m]")
     target_resonance_hz: OptReal = optional("`limits.target_resonance` [Hz]")
     mass_per_length_kg_per_m: OptReal = optional("the design's mass per length [kg/m]")
     model: Str | None = optional("the static model used")
@@ -223,13 +218,12 @@ class Passage(ResultsModel):
     """Passage frequencies of the train (§3.7)."""
 
     passbys: list[dict[str, Any]] = required(
-        "per speed: the passage frequencies with octave distances from the resonance and `near_resonance` flags "
-        "(within 1/3 octave)")
+        "per speed: the passage frequencies with octave distances from the resonance and `near_resonance` flags (within 1/3 octave)"
+    )
     resonance_hz: Real = required("f_os [Hz]")
     near_octaves: Real = required("distance counted as near the resonance [octaves]")
     check: rb.Check = required("the passage-frequency check")
-    geometry: dict[str, Real] = required("`axle_spacing_m`, `neighbouring_truck_distance_m`, `car_length_m`, "
-                                         "`truck_centres_m` [m]")
+    geometry: dict[str, Real] = required("`axle_spacing_m`, `neighbouring_truck_distance_m`, `car_length_m`, `truck_centres_m` [m]")
 
 
 class FieldCase(ResultsModel):
@@ -243,8 +237,7 @@ class FieldCase(ResultsModel):
     inferred_loss_factor: Table | None = optional("`point`, `band`")
     adopted_method: Str | None = optional("which inference is adopted")
     adopted_damping_ratio: OptReal = optional("the adopted inferred damping ratio")
-    stated_damping_check: Table | None = optional("`closest_method`, `rounds_to_stated`, "
-                                                  "`insertion_loss_db_for_stated`")
+    stated_damping_check: Table | None = optional("`closest_method`, `rounds_to_stated`, `insertion_loss_db_for_stated`")
     bands: Table | None = optional("IL per damping of interest, 0.63–1600 Hz")
     claims: list[dict[str, Any]] | None = optional("§3.9 and §4 statements with `holds` and `evidence`")
     stiffness_readings: list[dict[str, Any]] | None = optional("§3.2 stiffness readings")

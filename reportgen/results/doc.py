@@ -58,8 +58,7 @@ def _type(tp: Any) -> str:
 
 def _table(model: type[ResultsModel]) -> list[str]:
     hints = typing.get_type_hints(model, include_extras=True)
-    lines = [f"### {model.__name__}", "", inspect.cleandoc(model.__doc__ or ""), "",
-             "| key | type | | meaning |", "|---|---|---|---|"]
+    lines = [f"### {model.__name__}", "", inspect.cleandoc(model.__doc__ or ""), "", "| key | type | | meaning |", "|---|---|---|---|"]
     for name, info in model.model_fields.items():
         assert isinstance(info, FieldInfo)
         need = "required" if info.is_required() else "optional"
@@ -93,8 +92,11 @@ def _models(top: type[ResultsModel], module: Any) -> list[type[ResultsModel]]:
 def render() -> str:
     """The text of ``docs/results.md``."""
     out = [HEADER]
-    tops = (("Design results", design, design.DesignResults), ("Comparison results", comparison,
-            comparison.ComparisonResults), ("Sweep results", sweep, sweep.SweepResults))
+    tops = (
+        ("Design results", design, design.DesignResults),
+        ("Comparison results", comparison, comparison.ComparisonResults),
+        ("Sweep results", sweep, sweep.SweepResults),
+    )
     for title, module, top in tops:
         out += [f"## {title}", "", inspect.cleandoc(module.__doc__ or ""), ""]
         for model in _models(top, module):

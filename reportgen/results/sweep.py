@@ -27,7 +27,8 @@ class Constraint(ResultsModel):
     passed: Bool = required("the check passes")
     margin: OptReal = required(
         ">= 0 passes; resonance: distance inside 8–25 Hz [Hz]; rail deflection and stress: limit minus value [m], "
-        "[Pa]; null where the check has no number")
+        "[Pa]; null where the check has no number"
+    )
     unit: Str = required("unit of `margin`")
 
 
@@ -37,17 +38,18 @@ class DesignResult(ResultsModel):
     index: Int | None = optional("position of the sample (grid, Monte Carlo)")
     inputs: dict[str, Real] | None = optional("path -> SI value (samples)")
     inputs_given: dict[str, Any] | None = optional(
-        'path -> the text or number written into the variant scenario, e.g. `"8.0 Hz"` (samples)')
-    error: Str | None = required(
-        "null, or why the variant is not a valid design / could not be computed; then `metrics` is null")
+        'path -> the text or number written into the variant scenario, e.g. `"8.0 Hz"` (samples)'
+    )
+    error: Str | None = required("null, or why the variant is not a valid design / could not be computed; then `metrics` is null")
     metrics: dict[str, OptReal] | None = required(
-        "every metric of `METRICS`, the same numbers a design report of the variant would print with the sweep's "
-        "frequency grid")
+        "every metric of `METRICS`, the same numbers a design report of the variant would print with the sweep's frequency grid"
+    )
     failed_checks: list[Str] | None = optional("check ids (absent with an error)")
     constraints: dict[str, Constraint] | None = optional("check id -> constraint (absent with an error)")
     spectra: dict[str, Reals | None] | None = optional(
         "for the base, grid and Monte-Carlo samples: `integrated_force_exact_db`, `insertion_loss_exact_db` (exact "
-        "model, when the base has a rail) and `sdof_insertion_loss_db`, on `frequency_hz` [dB]")
+        "model, when the base has a rail) and `sdof_insertion_loss_db`, on `frequency_hz` [dB]"
+    )
 
 
 class MetricInfo(ResultsModel):
@@ -109,12 +111,11 @@ class MonteCarlo(ResultsModel):
     samples_requested: Int = required("samples asked for")
     samples_valid: Int = required("samples that gave a valid design")
     distributions: list[dict[str, Any]] = required(
-        "resolved: `path`, `unit`, `distribution`, `mean`, `sd`, `low`, `high` [SI] as applicable")
+        "resolved: `path`, `unit`, `distribution`, `mean`, `sd`, `low`, `high` [SI] as applicable"
+    )
     samples: list[DesignResult] = required("every sample")
-    metric_statistics: dict[str, dict[str, OptReal]] = required(
-        "metric -> `p5`, `p50`, `p95`, `mean`, `sd`, `n` over the valid samples")
-    spectra_percentiles: dict[str, dict[str, Any]] = required(
-        "spectrum name -> `p5`, `p50`, `p95`, `mean`, `sd` lists on `frequency_hz`")
+    metric_statistics: dict[str, dict[str, OptReal]] = required("metric -> `p5`, `p50`, `p95`, `mean`, `sd`, `n` over the valid samples")
+    spectra_percentiles: dict[str, dict[str, Any]] = required("spectrum name -> `p5`, `p50`, `p95`, `mean`, `sd` lists on `frequency_hz`")
     pass_rate: OptReal = required("fraction of valid samples passing every design check")
 
 
@@ -129,14 +130,16 @@ class Optimisation(ResultsModel):
     variables: list[dict[str, Any]] = required("`path`, `unit`, `low`, `high`")
     optimum: dict[str, Any] = required(
         "`inputs` [SI], `inputs_given` (as written into the variant), `metric`, `objective`, `feasible`, "
-        "`evaluation`, `result` (design result), `at_bound` (path -> `\"low\"`, `\"high\"` or null)")
+        '`evaluation`, `result` (design result), `at_bound` (path -> `"low"`, `"high"` or null)'
+    )
     n_evaluations: Int = required("evaluations")
     n_generations: Int = required("generations")
     converged: Bool = required("the optimiser converged")
     message: Str = required("the optimiser's message")
     generations: list[dict[str, Any]] = required("best `x` and `objective` after each generation")
     history: list[dict[str, Any]] = required(
-        "every evaluation in order: `evaluation`, `generation`, `inputs`, `objective`, `metric`, `feasible`")
+        "every evaluation in order: `evaluation`, `generation`, `inputs`, `objective`, `metric`, `feasible`"
+    )
 
 
 class SweepResults(ResultsModel):
@@ -146,8 +149,7 @@ class SweepResults(ResultsModel):
     kind: Literal["sweep"] = required('`"sweep"`')
     scenario: rb.ScenarioInfo = required("the sweep file")
     software: rb.Software = required("as for a design report")
-    frequency_hz: Reals = required(
-        "the sweep's own frequency grid (`frequency:` of the sweep file) [Hz]; every spectrum below is on it")
+    frequency_hz: Reals = required("the sweep's own frequency grid (`frequency:` of the sweep file) [Hz]; every spectrum below is on it")
     metrics: list[Str] = required("the metrics the sweep file asks for (the first is the primary one of the figures)")
     metric_info: dict[str, MetricInfo] = required("every metric of `reportgen.analysis.metrics.METRICS`")
     n_designs: Int = required("designs computed (base, grid, sensitivity, samples, optimiser evaluations)")

@@ -18,8 +18,9 @@ if TYPE_CHECKING:
     from reportgen.results import SweepResults
 
 
-def compute(model: Any, scenario_text: str, *, workers: int | None = None, scheduler: str | None = None,
-            progress: bool = True) -> SweepResults:
+def compute(
+    model: Any, scenario_text: str, *, workers: int | None = None, scheduler: str | None = None, progress: bool = True
+) -> SweepResults:
     """Run the sweep; the sweep results contract (docs/results.md, "Sweep results")."""
     from reportgen.results import SweepResults
     from reportgen.sweep.results import compute_sweep
@@ -41,4 +42,3 @@ def after_load(model: Any, base_dir: Any, located: Any, file: str) -> None:
     from reportgen.sweep.engine import after_load as _after_load
 
     _after_load(model, base_dir, located, file)
-

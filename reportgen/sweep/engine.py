@@ -30,8 +30,7 @@ ALL_METRICS = [m for m in METRICS]
 #: spectra collected per design, on the sweep's own grid
 SPECTRA = ("integrated_force_exact_db", "insertion_loss_exact_db", "sdof_insertion_loss_db")
 #: design checks the optimiser can constrain, and the units of their margins
-CONSTRAINT_UNITS = {"resonance_range": "Hz", "rail_deflection": "m", "coincidence": "-", "rail_stress": "Pa",
-                    "passage_near_resonance": "-"}
+CONSTRAINT_UNITS = {"resonance_range": "Hz", "rail_deflection": "m", "coincidence": "-", "rail_stress": "Pa", "passage_near_resonance": "-"}
 _KIND_BY_UNIT = {k.si_unit: k for k in units.KINDS.values()}
 
 
@@ -142,21 +141,24 @@ def _where(located: Any, file: str, loc: tuple[Any, ...]) -> tuple[Any, ...]:
     return (file, line, col, ".".join(str(p) for p in loc))
 
 
-def _resolve_quantity(plan_q: dict[str, Quantity], base_model: Any, path: str, located: Any, file: str,
-                      loc: tuple[Any, ...]) -> Quantity:
+def _resolve_quantity(plan_q: dict[str, Quantity], base_model: Any, path: str, located: Any, file: str, loc: tuple[Any, ...]) -> Quantity:
     if path in plan_q:
         return plan_q[path]
     line, col = located.lookup(loc)
     try:
         v = model_value(base_model, path)
     except KeyError as exc:
-        raise ScenarioError(file, line, col, ".".join(map(str, loc)), f"unknown field path {path!r} in the base scenario ({exc.args[0]})") from None
+        raise ScenarioError(
+            file, line, col, ".".join(map(str, loc)), f"unknown field path {path!r} in the base scenario ({exc.args[0]})"
+        ) from None
     if isinstance(v, Q):
         q = Quantity(path, v.si_unit, float(v.si))
     elif isinstance(v, float) and not isinstance(v, bool):
         q = Quantity(path, "1", float(v))
     else:
-        raise ScenarioError(file, line, col, ".".join(map(str, loc)), f"expected the path of a quantity or number, {path!r} is {type(v).__name__}")
+        raise ScenarioError(
+            file, line, col, ".".join(map(str, loc)), f"expected the path of a quantity or number, {path!r} is {type(v).__name__}"
+        )
     plan_q[path] = q
     return q
 
@@ -176,11 +178,12 @@ def _check_variant(plan: Plan, values: dict[str, Any], located: Any, file: str, 
         raise ScenarioError(file, line, col, ".".join(map(str, loc)), f"the variant with {shown} is not a valid design: {msg}") from None
 
 
-def after_load(model: Any, base_dir: Path, located: Any, file: str) -> None:
-    """Resolve the base scenario and every path and value of the sweep (located errors)."""
+def _load_base(model: Any, base_dir: Path, located: Any, file: str) -> tuple[str, dict[str, Any], dict[str, Any], Any]:
+    """Read and validate the base design with the sweep's grid and ``sweep.set`` applied:
+    (its text, its data, the frequency block, the validated base)."""
     from reportgen import scenario as scn
 
-    base_path = (Path(base_dir) / model.base)
+    base_path = Path(base_dir) / model.base
     loc_base = ("base",)
     line, col = located.lookup(loc_base)
     try:
@@ -192,8 +195,12 @@ def after_load(model: Any, base_dir: Path, located: Any, file: str) -> None:
         raise ScenarioError(file, line, col, "base", f"expected a design scenario as base, got kind {base_model.kind!r}")
     data, _ = parse_yaml(raw, str(base_path))
     # the sweep's own frequency grid, as given in the sweep file
-    freq = {"min": model.frequency.min.given, "max": model.frequency.max.given,
-            "points": model.frequency.points, "spacing": model.frequency.spacing}
+    freq = {
+        "min": model.frequency.min.given,
+        "max": model.frequency.max.given,
+        "points": model.frequency.points,
+        "spacing": model.frequency.spacing,
+    }
     data["frequency"] = dict(freq)
     for path, value in model.sweep.set.items():
         loc = ("sweep", "set", path)
@@ -207,11 +214,19 @@ def after_load(model: Any, base_dir: Path, located: Any, file: str) -> None:
         base_valid = Scenario.model_validate(data)
     except Exception as exc:
         e: Any = exc.errors(include_url=False)[0] if hasattr(exc, "errors") else {"loc": (), "msg": str(exc)}
-        raise ScenarioError(file, line, col, "sweep.set", f"the base with these settings is not a valid design: "
-                            f"{'.'.join(map(str, e['loc']))}: {e['msg'].removeprefix('Value error, ')}") from None
-    plan = Plan(base_file=model.base, base_text=raw, base_data=data, frequency=freq, quantities={})
+        raise ScenarioError(
+            file,
+            line,
+            col,
+            "sweep.set",
+            f"the base with these settings is not a valid design: {'.'.join(map(str, e['loc']))}: {e['msg'].removeprefix('Value error, ')}",
+        ) from None
+    return raw, data, freq, base_valid
+
+
+def _resolve_grid(plan: Plan, sw: Any, base_valid: Any, located: Any, file: str) -> None:
+    """The grid axes: their SI values, each end checked as a valid design (located errors)."""
     qs = plan.quantities
-    sw = model.sweep
     for i, ax in enumerate(sw.grid):
         q = _resolve_quantity(qs, base_valid, ax.path, located, file, ("sweep", "grid", i, "path"))
         lo = q.parse(ax.from_, _where(located, file, ("sweep", "grid", i, "from")))
@@ -231,27 +246,47 @@ def after_load(model: Any, base_dir: Path, located: Any, file: str) -> None:
     if len({a["path"] for a in plan.axes}) != len(plan.axes):
         ln, cl = located.lookup(("sweep", "grid"))
         raise ScenarioError(file, ln, cl, "sweep.grid", "expected each path at most once")
+
+
+def _resolve_montecarlo(plan: Plan, sw: Any, base_valid: Any, located: Any, file: str) -> None:
+    """The Monte-Carlo distributions (located errors)."""
+    qs = plan.quantities
+    for i, d in enumerate(sw.montecarlo.distributions):
+        base_loc = ("sweep", "montecarlo", "distributions", i)
+        q = _resolve_quantity(qs, base_valid, d.path, located, file, base_loc + ("path",))
+        plan.distributions.append(_resolve_distribution(q, d, located, file, base_loc))
+    paths = [d["path"] for d in plan.distributions]
+    if len(set(paths)) != len(paths):
+        ln, cl = located.lookup(("sweep", "montecarlo", "distributions"))
+        raise ScenarioError(file, ln, cl, "sweep.montecarlo.distributions", "expected each path at most once")
+
+
+def _resolve_optimise(plan: Plan, sw: Any, base_valid: Any, located: Any, file: str) -> None:
+    """The optimiser's variables and bounds, each bound checked as a valid design (located errors)."""
+    qs = plan.quantities
+    for i, v in enumerate(sw.optimise.variables):
+        base_loc = ("sweep", "optimise", "variables", i)
+        q = _resolve_quantity(qs, base_valid, v.path, located, file, base_loc + ("path",))
+        lo = q.parse(v.low, _where(located, file, base_loc + ("low",)))
+        hi = q.parse(v.high, _where(located, file, base_loc + ("high",)))
+        if not hi > lo:
+            ln, cl = located.lookup(base_loc + ("high",))
+            raise ScenarioError(file, ln, cl, ".".join(map(str, base_loc + ("high",))), "expected high > low")
+        for end, key in ((lo, "low"), (hi, "high")):
+            _check_variant(plan, {v.path: end}, located, file, base_loc + (key,))
+        plan.variables.append({"path": v.path, "unit": q.si_unit, "low": lo, "high": hi})
+
+
+def after_load(model: Any, base_dir: Path, located: Any, file: str) -> None:
+    """Resolve the base scenario and every path and value of the sweep (located errors)."""
+    raw, data, freq, base_valid = _load_base(model, base_dir, located, file)
+    plan = Plan(base_file=model.base, base_text=raw, base_data=data, frequency=freq, quantities={})
+    sw = model.sweep
+    _resolve_grid(plan, sw, base_valid, located, file)
     if sw.montecarlo is not None:
-        for i, d in enumerate(sw.montecarlo.distributions):
-            base_loc = ("sweep", "montecarlo", "distributions", i)
-            q = _resolve_quantity(qs, base_valid, d.path, located, file, base_loc + ("path",))
-            plan.distributions.append(_resolve_distribution(q, d, located, file, base_loc))
-        paths = [d["path"] for d in plan.distributions]
-        if len(set(paths)) != len(paths):
-            ln, cl = located.lookup(("sweep", "montecarlo", "distributions"))
-            raise ScenarioError(file, ln, cl, "sweep.montecarlo.distributions", "expected each path at most once")
+        _resolve_montecarlo(plan, sw, base_valid, located, file)
     if sw.optimise is not None:
-        for i, v in enumerate(sw.optimise.variables):
-            base_loc = ("sweep", "optimise", "variables", i)
-            q = _resolve_quantity(qs, base_valid, v.path, located, file, base_loc + ("path",))
-            lo = q.parse(v.low, _where(located, file, base_loc + ("low",)))
-            hi = q.parse(v.high, _where(located, file, base_loc + ("high",)))
-            if not hi > lo:
-                ln, cl = located.lookup(base_loc + ("high",))
-                raise ScenarioError(file, ln, cl, ".".join(map(str, base_loc + ("high",))), "expected high > low")
-            for end, key in ((lo, "low"), (hi, "high")):
-                _check_variant(plan, {v.path: end}, located, file, base_loc + (key,))
-            plan.variables.append({"path": v.path, "unit": q.si_unit, "low": lo, "high": hi})
+        _resolve_optimise(plan, sw, base_valid, located, file)
     model._plan = plan
 
 
@@ -356,9 +391,11 @@ def _blas_setters() -> list[Any]:
                 h = ctypes.CDLL(lib)
             except OSError:  # pragma: no cover
                 continue
-            for get, set_ in (("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
-                              ("scipy_openblas_get_num_threads", "scipy_openblas_set_num_threads"),
-                              ("openblas_get_num_threads", "openblas_set_num_threads")):
+            for get, set_ in (
+                ("scipy_openblas_get_num_threads64_", "scipy_openblas_set_num_threads64_"),
+                ("scipy_openblas_get_num_threads", "scipy_openblas_set_num_threads"),
+                ("openblas_get_num_threads", "openblas_set_num_threads"),
+            ):
                 if hasattr(h, get) and hasattr(h, set_):
                     found.append((getattr(h, get), getattr(h, set_)))
                     break
@@ -408,8 +445,7 @@ def _evaluate(task: dict[str, Any]) -> dict[str, Any]:
         return {"error": f"computation failed: {type(exc).__name__}: {exc}", "metrics": None}
     met = r["metrics"]
     metrics = {k: _f(met.get(k)) for k in ALL_METRICS}
-    out = {"error": None, "metrics": metrics, "failed_checks": list(met.get("failed_checks", [])),
-           "constraints": constraint_margins(sc, r)}
+    out = {"error": None, "metrics": metrics, "failed_checks": list(met.get("failed_checks", [])), "constraints": constraint_margins(sc, r)}
     if task.get("spectra"):
         out["spectra"] = {k: [float(v) for v in r["spectra"][k]] for k in SPECTRA if k in r["spectra"]}
     return out
@@ -443,8 +479,11 @@ def grid_points(axes: list[dict[str, Any]]) -> list[dict[str, float]]:
 
 
 def _sample(index: int, values: dict[str, float], res: dict[str, Any], plan: Plan) -> dict[str, Any]:
-    row = {"index": index, "inputs": {p: _f(v) for p, v in values.items()},
-           "inputs_given": {p: plan.quantities[p].text(v) for p, v in values.items()}}
+    row = {
+        "index": index,
+        "inputs": {p: _f(v) for p, v in values.items()},
+        "inputs_given": {p: plan.quantities[p].text(v) for p, v in values.items()},
+    }
     row.update(res)
     return row
 
@@ -454,13 +493,91 @@ def _percentiles(values: list[Any], qs: tuple[float, ...] = (5.0, 50.0, 95.0)) -
     if a.size == 0:
         return None
     p = np.percentile(a, qs, axis=0)
-    return {"p5": p[0], "p50": p[1], "p95": p[2], "mean": a.mean(axis=0), "sd": a.std(axis=0, ddof=1) if a.shape[0] > 1 else 0 * a[0],
-            "n": int(a.shape[0])}
+    return {
+        "p5": p[0],
+        "p50": p[1],
+        "p95": p[2],
+        "mean": a.mean(axis=0),
+        "sd": a.std(axis=0, ddof=1) if a.shape[0] > 1 else 0 * a[0],
+        "n": int(a.shape[0]),
+    }
 
 
 def _listify(d: Any) -> Any:
-    return {k: ([float(x) for x in np.ravel(v)] if isinstance(v, np.ndarray) and np.ndim(v) else
-                (float(v) if isinstance(v, (float, np.floating)) else v)) for k, v in d.items()}
+    return {
+        k: (
+            [float(x) for x in np.ravel(v)]
+            if isinstance(v, np.ndarray) and np.ndim(v)
+            else (float(v) if isinstance(v, (float, np.floating)) else v)
+        )
+        for k, v in d.items()
+    }
+
+
+def _sensitivity(plan: Plan, runner: Any) -> dict[str, Any]:
+    """One-at-a-time low/high runs of every varied path (tornado), first basis of each path kept."""
+    rows = []
+    for a in plan.axes:
+        rows.append((a["path"], a["values"][0], a["values"][-1], "grid range"))
+    for d in plan.distributions:
+        lo, hi = (float(x) for x in ppf(d, [0.05, 0.95]))
+        rows.append((d["path"], lo, hi, "5 % / 95 % of the distribution"))
+    for v in plan.variables:
+        rows.append((v["path"], v["low"], v["high"], "optimiser bounds"))
+    seen, uniq = set(), []
+    for r_ in rows:
+        if r_[0] not in seen:
+            seen.add(r_[0])
+            uniq.append(r_)
+    tasks = []
+    for path, lo, hi, _ in uniq:
+        tasks += [{"data": plan.variant({path: lo}), "spectra": False}, {"data": plan.variant({path: hi}), "spectra": False}]
+    res = runner(tasks, "sensitivity") if tasks else []
+    return {
+        "rows": [
+            {
+                "path": path,
+                "unit": plan.quantities[path].si_unit,
+                "base": plan.quantities[path].base,
+                "low": lo,
+                "high": hi,
+                "basis": basis,
+                "low_result": res[2 * i],
+                "high_result": res[2 * i + 1],
+            }
+            for i, (path, lo, hi, basis) in enumerate(uniq)
+        ]
+    }
+
+
+def _montecarlo(plan: Plan, mc: Any, runner: Any) -> dict[str, Any]:
+    """The Monte-Carlo samples, their metric statistics and spectral percentiles."""
+    x = draw_samples(plan.distributions, mc.samples, mc.seed)
+    paths = [d["path"] for d in plan.distributions]
+    vals = [dict(zip(paths, (float(v) for v in row), strict=False)) for row in x]
+    res = runner([{"data": plan.variant(v), "spectra": True} for v in vals], "Monte Carlo")
+    samples = [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(vals, res, strict=False))]
+    ok = [s for s in samples if s["error"] is None]
+    stats = {}
+    for m in ALL_METRICS:
+        p = _percentiles([s["metrics"][m] for s in ok])
+        if p is not None:
+            stats[m] = _listify(p)
+    spectra = {}
+    for k in SPECTRA:
+        rows_ = [s["spectra"][k] for s in ok if k in s.get("spectra", {})]
+        if rows_:
+            spectra[k] = _listify(_percentiles(rows_))
+    return {
+        "seed": mc.seed,
+        "samples_requested": mc.samples,
+        "samples_valid": len(ok),
+        "distributions": plan.distributions,
+        "samples": samples,
+        "metric_statistics": stats,
+        "spectra_percentiles": spectra,
+        "pass_rate": (sum(s["metrics"]["all_checks_passed"] for s in ok) / len(ok)) if ok else None,
+    }
 
 
 def run_sweep(model: Any, runner: Any) -> dict[str, Any]:
@@ -474,55 +591,16 @@ def run_sweep(model: Any, runner: Any) -> dict[str, Any]:
     if plan.axes:
         pts = grid_points(plan.axes)
         res = runner([{"data": plan.variant(v), "spectra": True} for v in pts], "grid")
-        out["grid"] = {"axes": plan.axes, "shape": [len(a["values"]) for a in plan.axes],
-                       "samples": [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(pts, res, strict=False))]}
+        out["grid"] = {
+            "axes": plan.axes,
+            "shape": [len(a["values"]) for a in plan.axes],
+            "samples": [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(pts, res, strict=False))],
+        }
 
     if sw.sensitivity:
-        rows = []
-        for a in plan.axes:
-            rows.append((a["path"], a["values"][0], a["values"][-1], "grid range"))
-        for d in plan.distributions:
-            lo, hi = (float(x) for x in ppf(d, [0.05, 0.95]))
-            rows.append((d["path"], lo, hi, "5 % / 95 % of the distribution"))
-        for v in plan.variables:
-            rows.append((v["path"], v["low"], v["high"], "optimiser bounds"))
-        seen, uniq = set(), []
-        for r_ in rows:
-            if r_[0] not in seen:
-                seen.add(r_[0])
-                uniq.append(r_)
-        tasks = []
-        for path, lo, hi, _ in uniq:
-            tasks += [{"data": plan.variant({path: lo}), "spectra": False}, {"data": plan.variant({path: hi}), "spectra": False}]
-        res = runner(tasks, "sensitivity") if tasks else []
-        out["sensitivity"] = {"rows": [
-            {"path": path, "unit": plan.quantities[path].si_unit, "base": plan.quantities[path].base, "low": lo, "high": hi,
-             "basis": basis, "low_result": res[2 * i], "high_result": res[2 * i + 1]}
-            for i, (path, lo, hi, basis) in enumerate(uniq)]}
-
+        out["sensitivity"] = _sensitivity(plan, runner)
     if sw.montecarlo is not None:
-        mc = sw.montecarlo
-        x = draw_samples(plan.distributions, mc.samples, mc.seed)
-        paths = [d["path"] for d in plan.distributions]
-        vals = [dict(zip(paths, (float(v) for v in row), strict=False)) for row in x]
-        res = runner([{"data": plan.variant(v), "spectra": True} for v in vals], "Monte Carlo")
-        samples = [_sample(i, v, r, plan) for i, (v, r) in enumerate(zip(vals, res, strict=False))]
-        ok = [s for s in samples if s["error"] is None]
-        stats = {}
-        for m in ALL_METRICS:
-            p = _percentiles([s["metrics"][m] for s in ok])
-            if p is not None:
-                stats[m] = _listify(p)
-        spectra = {}
-        for k in SPECTRA:
-            rows_ = [s["spectra"][k] for s in ok if k in s.get("spectra", {})]
-            if rows_:
-                spectra[k] = _listify(_percentiles(rows_))
-        out["montecarlo"] = {"seed": mc.seed, "samples_requested": mc.samples, "samples_valid": len(ok),
-                             "distributions": plan.distributions, "samples": samples,
-                             "metric_statistics": stats, "spectra_percentiles": spectra,
-                             "pass_rate": (sum(s["metrics"]["all_checks_passed"] for s in ok) / len(ok)) if ok else None}
-
+        out["montecarlo"] = _montecarlo(plan, sw.montecarlo, runner)
     if sw.optimise is not None:
         from reportgen.sweep.optimiser import optimise
 

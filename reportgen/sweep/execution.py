@@ -35,15 +35,28 @@ def _progress(total: int, label: str) -> Any:
 
     tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
     # on a terminal at once; otherwise only if the phase takes more than 1 s
-    return tqdm(total=total, desc=f"reportgen sweep: {label}", unit="design", file=sys.stderr,
-                delay=0.0 if tty else 1.0, mininterval=0.2 if tty else 5.0, leave=False, dynamic_ncols=True)
+    return tqdm(
+        total=total,
+        desc=f"reportgen sweep: {label}",
+        unit="design",
+        file=sys.stderr,
+        delay=0.0 if tty else 1.0,
+        mininterval=0.2 if tty else 5.0,
+        leave=False,
+        dynamic_ncols=True,
+    )
 
 
 class Runner:
     """``runner(tasks, label) -> results`` (same order); use as a context manager."""
 
-    def __init__(self, workers: int | None = None, scheduler: str | None = None, progress: bool = True,
-                 func: Callable[[dict[str, Any]], dict[str, Any]] = evaluate):
+    def __init__(
+        self,
+        workers: int | None = None,
+        scheduler: str | None = None,
+        progress: bool = True,
+        func: Callable[[dict[str, Any]], dict[str, Any]] = evaluate,
+    ):
         self.scheduler = scheduler
         self.workers = workers or os.cpu_count() or 1
         self.progress = progress

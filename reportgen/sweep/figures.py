@@ -58,10 +58,16 @@ def heatmap(r: dict, m: str, fig_id: str) -> Figure | None:
     show_opt = opt is not None and [v["path"] for v in opt["variables"]] == [ax0["path"], ax1["path"]]
     passed = grid_matrix(r, "all_checks_passed")
     better = r["metric_info"][m]["better"]
-    fig = Figure(id=fig_id, title=f"{m} over {short(ax0['path'])} and {short(ax1['path'])}",
-                 caption=(f"{r['metric_info'][m]['description']} ({r['metric_info'][m]['unit']}; {better} is better) "
-                          f"over the {len(ax0['values'])} × {len(ax1['values'])} grid. Cells with a failed design check are hatched"
-                          + ("; the optimiser's iterates are the small dots and its optimum the star" if show_opt else "") + "."))
+    fig = Figure(
+        id=fig_id,
+        title=f"{m} over {short(ax0['path'])} and {short(ax1['path'])}",
+        caption=(
+            f"{r['metric_info'][m]['description']} ({r['metric_info'][m]['unit']}; {better} is better) "
+            f"over the {len(ax0['values'])} × {len(ax1['values'])} grid. Cells with a failed design check are hatched"
+            + ("; the optimiser's iterates are the small dots and its optimum the star" if show_opt else "")
+            + "."
+        ),
+    )
 
     def draw(f, ax):
         x_e, y_e = _edges(ax0["values"], ax0["spacing"] == "log"), _edges(ax1["values"], ax1["spacing"] == "log")
@@ -74,11 +80,16 @@ def heatmap(r: dict, m: str, fig_id: str) -> Figure | None:
                 if np.isfinite(z[i, j]):
                     rgb = pc.cmap(pc.norm(z[i, j]))[:3]
                     lum = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]
-                    ax.text(xv, yv, f"{z[i, j]:.3g}", ha="center", va="center", fontsize=6.5,
-                            color="white" if lum < 0.45 else "black")
+                    ax.text(xv, yv, f"{z[i, j]:.3g}", ha="center", va="center", fontsize=6.5, color="white" if lum < 0.45 else "black")
                 if passed[i, j] != 1:
-                    ax.fill([x_e[i], x_e[i + 1], x_e[i + 1], x_e[i]], [y_e[j], y_e[j], y_e[j + 1], y_e[j + 1]],
-                            fill=False, hatch="///", lw=0, edgecolor="0.5")
+                    ax.fill(
+                        [x_e[i], x_e[i + 1], x_e[i + 1], x_e[i]],
+                        [y_e[j], y_e[j], y_e[j + 1], y_e[j + 1]],
+                        fill=False,
+                        hatch="///",
+                        lw=0,
+                        edgecolor="0.5",
+                    )
         if show_opt:
             hx = [h["inputs"][ax0["path"]] for h in opt["history"]]
             hy = [h["inputs"][ax1["path"]] for h in opt["history"]]
@@ -97,8 +108,12 @@ def heatmap(r: dict, m: str, fig_id: str) -> Figure | None:
 
     fig.svg = render(fig_id, draw)
     pts = [(s["inputs"][ax0["path"]], s["inputs"][ax1["path"]], _metric(s, m), _metric(s, "all_checks_passed")) for s in g["samples"]]
-    fig.columns = [Series(ax0["path"], [p[0] for p in pts]), Series(ax1["path"], [p[1] for p in pts]),
-                   Series(m, [p[2] for p in pts]), Series("all_checks_passed", [p[3] for p in pts])]
+    fig.columns = [
+        Series(ax0["path"], [p[0] for p in pts]),
+        Series(ax1["path"], [p[1] for p in pts]),
+        Series(m, [p[2] for p in pts]),
+        Series("all_checks_passed", [p[3] for p in pts]),
+    ]
     return fig
 
 
@@ -109,10 +124,15 @@ def lines(r: dict, m: str, fig_id: str) -> Figure | None:
     ax0 = g["axes"][0]
     z = grid_matrix(r, m)
     fam = g["axes"][1] if len(g["axes"]) == 2 else None
-    fig = Figure(id=fig_id, title=f"{m} against {short(ax0['path'])}",
-                 caption=(f"{r['metric_info'][m]['description']} against {ax0['path']}"
-                          + (f", one curve per value of {fam['path']}" if fam else "")
-                          + ". Open markers: a design check failed."))
+    fig = Figure(
+        id=fig_id,
+        title=f"{m} against {short(ax0['path'])}",
+        caption=(
+            f"{r['metric_info'][m]['description']} against {ax0['path']}"
+            + (f", one curve per value of {fam['path']}" if fam else "")
+            + ". Open markers: a design check failed."
+        ),
+    )
     import matplotlib.pyplot as plt
 
     cmap = plt.get_cmap("viridis")
@@ -157,18 +177,30 @@ def tornado(r: dict, m: str, fig_id: str) -> Figure | None:
         lo, hi = _metric(row["low_result"], m), _metric(row["high_result"], m)
         rows.append((row, lo, hi, max(abs((lo if lo is not None else base) - base), abs((hi if hi is not None else base) - base))))
     rows.sort(key=lambda t: t[3])
-    fig = Figure(id=fig_id, title=f"Sensitivity of {m} (one at a time)",
-                 caption=(f"Change of {m} from the base design ({base:.4g} {r['metric_info'][m]['unit']}) when one quantity "
-                          "is set to its low (blue) or high (red) value, the others at the base: grid range, the 5 %/95 % "
-                          "points of a Monte-Carlo distribution, or the optimiser bounds."))
+    fig = Figure(
+        id=fig_id,
+        title=f"Sensitivity of {m} (one at a time)",
+        caption=(
+            f"Change of {m} from the base design ({base:.4g} {r['metric_info'][m]['unit']}) when one quantity "
+            "is set to its low (blue) or high (red) value, the others at the base: grid range, the 5 %/95 % "
+            "points of a Monte-Carlo distribution, or the optimiser bounds."
+        ),
+    )
 
     def draw(f, ax):
         for k, (row, lo, hi, _) in enumerate(rows):
             for v, color in ((lo, BAND_COLOR), (hi, DESIGN_COLOR)):
                 if v is not None:
                     ax.barh(k, v - base, left=base, color=color, alpha=0.8, height=0.6)
-            ax.text(base, k + 0.36, f"{row['low']:.3g} … {row['high']:.3g} {row['unit'] if row['unit'] != '1' else ''}",
-                    ha="center", va="bottom", fontsize=6.5, color="0.25")
+            ax.text(
+                base,
+                k + 0.36,
+                f"{row['low']:.3g} … {row['high']:.3g} {row['unit'] if row['unit'] != '1' else ''}",
+                ha="center",
+                va="bottom",
+                fontsize=6.5,
+                color="0.25",
+            )
         ax.axvline(base, color="k", lw=0.8)
         ax.set_yticks(range(len(rows)), [short(t[0]["path"]) for t in rows])
         ax.set_ylim(-0.6, len(rows) - 0.2)
@@ -178,9 +210,13 @@ def tornado(r: dict, m: str, fig_id: str) -> Figure | None:
         ax.legend(handles=[Patch(color=BAND_COLOR, label="low value"), Patch(color=DESIGN_COLOR, label="high value")], loc="lower right")
 
     fig.svg = render(fig_id, draw)
-    fig.columns = [Series("low", [t[0]["low"] for t in rows]), Series("high", [t[0]["high"] for t in rows]),
-                   Series(f"{m}_low", [t[1] for t in rows]), Series(f"{m}_high", [t[2] for t in rows]),
-                   Series(f"{m}_base", [base] * len(rows))]
+    fig.columns = [
+        Series("low", [t[0]["low"] for t in rows]),
+        Series("high", [t[0]["high"] for t in rows]),
+        Series(f"{m}_low", [t[1] for t in rows]),
+        Series(f"{m}_high", [t[2] for t in rows]),
+        Series(f"{m}_base", [base] * len(rows)),
+    ]
     plain = fig.csv
     paths = [t[0]["path"] for t in rows]
 
@@ -200,9 +236,14 @@ def mc_bands(r: dict, key: str, fig_id: str, title: str, ylabel: str, extra: str
     p = mc["spectra_percentiles"][key]
     base = r["base"]["result"].get("spectra", {}).get(key)
     q = mc["spectra_percentiles"].get(extra) if extra else None
-    fig = Figure(id=fig_id, title=title,
-                 caption=(f"Monte Carlo, {mc['samples_valid']} valid samples (seed {mc['seed']}): median and 5–95 % band of "
-                          f"{key}" + (f" and of {extra}" if q else "") + " at each frequency of the sweep grid; the base design dashed."))
+    fig = Figure(
+        id=fig_id,
+        title=title,
+        caption=(
+            f"Monte Carlo, {mc['samples_valid']} valid samples (seed {mc['seed']}): median and 5–95 % band of "
+            f"{key}" + (f" and of {extra}" if q else "") + " at each frequency of the sweep grid; the base design dashed."
+        ),
+    )
 
     def draw(f, ax):
         ax.fill_between(f_hz, p["p5"], p["p95"], color=DESIGN_COLOR, alpha=0.22, lw=0, label="5–95 %")
@@ -233,8 +274,11 @@ def mc_histogram(r: dict, m: str, fig_id: str) -> Figure | None:
         return None
     vals = [_metric(s, m) for s in mc["samples"] if s["error"] is None and _metric(s, m) is not None]
     st = mc["metric_statistics"][m]
-    fig = Figure(id=fig_id, title=f"Monte-Carlo distribution of {m}",
-                 caption=f"Histogram of {m} over the {len(vals)} valid samples, with the 5, 50 and 95 % points.")
+    fig = Figure(
+        id=fig_id,
+        title=f"Monte-Carlo distribution of {m}",
+        caption=f"Histogram of {m} over the {len(vals)} valid samples, with the 5, 50 and 95 % points.",
+    )
 
     def draw(f, ax):
         ax.hist(vals, bins=min(20, max(5, len(vals) // 4)), color=BAND_COLOR, alpha=0.7)
@@ -254,18 +298,35 @@ def optimiser_path(r: dict, fig_id: str) -> Figure | None:
         return None
     h = opt["history"]
     m = opt["metric"]
-    fig = Figure(id=fig_id, title=f"Optimiser iterates ({opt['goal']} {m})",
-                 caption=(f"Every design the optimiser evaluated ({opt['method']}, seed {opt['seed']}, {opt['n_evaluations']} "
-                          "evaluations): the metric (filled: every constrained design check passes; open: a check failed) and the "
-                          "best feasible value so far."))
+    fig = Figure(
+        id=fig_id,
+        title=f"Optimiser iterates ({opt['goal']} {m})",
+        caption=(
+            f"Every design the optimiser evaluated ({opt['method']}, seed {opt['seed']}, {opt['n_evaluations']} "
+            "evaluations): the metric (filled: every constrained design check passes; open: a check failed) and the "
+            "best feasible value so far."
+        ),
+    )
 
     def draw(f, ax):
         n = [e["evaluation"] for e in h]
         v = [np.nan if e["metric"] is None else e["metric"] for e in h]
         feas = [e["feasible"] for e in h]
-        ax.scatter([a for a, ok in zip(n, feas, strict=False) if ok], [b for b, ok in zip(v, feas, strict=False) if ok], s=12, color=BAND_COLOR, label="feasible")
-        ax.scatter([a for a, ok in zip(n, feas, strict=False) if not ok], [b for b, ok in zip(v, feas, strict=False) if not ok], s=12, facecolor="white",
-                   edgecolor="0.4", label="a check failed")
+        ax.scatter(
+            [a for a, ok in zip(n, feas, strict=False) if ok],
+            [b for b, ok in zip(v, feas, strict=False) if ok],
+            s=12,
+            color=BAND_COLOR,
+            label="feasible",
+        )
+        ax.scatter(
+            [a for a, ok in zip(n, feas, strict=False) if not ok],
+            [b for b, ok in zip(v, feas, strict=False) if not ok],
+            s=12,
+            facecolor="white",
+            edgecolor="0.4",
+            label="a check failed",
+        )
         best, cur = [], None
         sign = 1 if opt["goal"] == "minimise" else -1
         for e in h:
@@ -280,8 +341,11 @@ def optimiser_path(r: dict, fig_id: str) -> Figure | None:
     fig.svg = render(fig_id, draw)
     cols = [Series("evaluation", [e["evaluation"] for e in h]), Series("generation", [e["generation"] for e in h])]
     cols += [Series(v["path"], [e["inputs"][v["path"]] for e in h]) for v in opt["variables"]]
-    cols += [Series(m, [e["metric"] for e in h]), Series("objective", [e["objective"] for e in h]),
-             Series("feasible", [int(e["feasible"]) for e in h])]
+    cols += [
+        Series(m, [e["metric"] for e in h]),
+        Series("objective", [e["objective"] for e in h]),
+        Series("feasible", [int(e["feasible"]) for e in h]),
+    ]
     fig.columns = cols
     return fig
 
@@ -303,15 +367,44 @@ def build_all(r: dict) -> list[Figure]:
         if m is not None:
             figs.append(("grid", lines(r, m, f"sweep-lines-{tag}")))
     figs.append(("sensitivity", tornado(r, primary, "sweep-tornado")))
-    figs.append(("montecarlo", mc_bands(r, "integrated_force_exact_db", "mc-pi-f",
-                                        "Monte-Carlo bands of the exact integrated floor-force spectrum",
-                                        "10 log10 Π_F/S_q [dB re 1 m⁻²]")))
-    figs.append(("montecarlo", mc_bands(r, "insertion_loss_exact_db", "mc-insertion-loss",
-                                        "Monte-Carlo bands of the insertion loss", "Insertion loss [dB]",
-                                        extra="sdof_insertion_loss_db")))
+    figs.append(
+        (
+            "montecarlo",
+            mc_bands(
+                r,
+                "integrated_force_exact_db",
+                "mc-pi-f",
+                "Monte-Carlo bands of the exact integrated floor-force spectrum",
+                "10 log10 Π_F/S_q [dB re 1 m⁻²]",
+            ),
+        )
+    )
+    figs.append(
+        (
+            "montecarlo",
+            mc_bands(
+                r,
+                "insertion_loss_exact_db",
+                "mc-insertion-loss",
+                "Monte-Carlo bands of the insertion loss",
+                "Insertion loss [dB]",
+                extra="sdof_insertion_loss_db",
+            ),
+        )
+    )
     if not any(f is not None and f.id == "mc-insertion-loss" for _, f in figs):
-        figs.append(("montecarlo", mc_bands(r, "sdof_insertion_loss_db", "mc-sdof-insertion-loss",
-                                            "Monte-Carlo bands of the SDOF insertion loss", "Insertion loss [dB]")))
+        figs.append(
+            (
+                "montecarlo",
+                mc_bands(
+                    r,
+                    "sdof_insertion_loss_db",
+                    "mc-sdof-insertion-loss",
+                    "Monte-Carlo bands of the SDOF insertion loss",
+                    "Insertion loss [dB]",
+                ),
+            )
+        )
     figs.append(("montecarlo", mc_histogram(r, primary, "mc-histogram")))
     figs.append(("optimum", optimiser_path(r, "optimiser-path")))
     return place(figs)

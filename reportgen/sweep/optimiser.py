@@ -45,6 +45,23 @@ def objective(res: dict[str, Any], metric: str, sign: float, constraints: list[s
     return float(sign * val + PENALTY * viol)
 
 
+def _optimum(best: dict[str, Any], plan: Any, bounds: list[tuple[float, float]]) -> dict[str, Any]:
+    """The best evaluation: its inputs (SI and as text), metric, objective, and the bounds it sits on."""
+    return {
+        "inputs": best["inputs"],
+        "inputs_given": {p: plan.quantities[p].text(x) for p, x in best["inputs"].items()},
+        "metric": best["metric"],
+        "objective": best["objective"],
+        "feasible": best["feasible"],
+        "evaluation": best["evaluation"],
+        "result": best["result"],
+        "at_bound": {
+            p: (x <= lo + 1e-9 * max(abs(lo), 1)) and "low" or (x >= hi - 1e-9 * max(abs(hi), 1)) and "high" or None
+            for (p, x), (lo, hi) in zip(best["inputs"].items(), bounds, strict=False)
+        },
+    }
+
+
 def optimise(plan: Any, opt: Any, runner: Any) -> dict[str, Any]:
     from scipy.optimize import differential_evolution
 
@@ -64,9 +81,17 @@ def optimise(plan: Any, opt: Any, runner: Any) -> dict[str, Any]:
         objs = []
         for v, r in zip(values, res, strict=False):
             o = objective(r, opt.metric, sign, opt.constraints)
-            history.append({"evaluation": len(history), "generation": gen["n"], "inputs": v, "objective": o,
-                            "metric": (None if r.get("metrics") is None else r["metrics"].get(opt.metric)),
-                            "feasible": violation(r, opt.constraints) == 0.0, "result": r})
+            history.append(
+                {
+                    "evaluation": len(history),
+                    "generation": gen["n"],
+                    "inputs": v,
+                    "objective": o,
+                    "metric": (None if r.get("metrics") is None else r["metrics"].get(opt.metric)),
+                    "feasible": violation(r, opt.constraints) == 0.0,
+                    "result": r,
+                }
+            )
             objs.append(o)
         gen["n"] += 1
         return objs
@@ -75,24 +100,35 @@ def optimise(plan: Any, opt: Any, runner: Any) -> dict[str, Any]:
         raise RuntimeError("evaluated in batches")
 
     def callback(intermediate_result: Any) -> None:
-        generations.append({"generation": len(generations), "x": [float(c) for c in intermediate_result.x],
-                            "objective": float(intermediate_result.fun)})
+        generations.append(
+            {"generation": len(generations), "x": [float(c) for c in intermediate_result.x], "objective": float(intermediate_result.fun)}
+        )
 
-    res = differential_evolution(not_called, bounds, seed=opt.seed, workers=batch, updating="deferred",
-                                 polish=False, maxiter=opt.max_generations, popsize=opt.population,
-                                 tol=opt.tolerance, init="latinhypercube", callback=callback)
+    res = differential_evolution(
+        not_called,
+        bounds,
+        seed=opt.seed,
+        workers=batch,
+        updating="deferred",
+        polish=False,
+        maxiter=opt.max_generations,
+        popsize=opt.population,
+        tol=opt.tolerance,
+        init="latinhypercube",
+        callback=callback,
+    )
     best = min(history, key=lambda h: (h["objective"], h["evaluation"]))
     return {
-        "metric": opt.metric, "goal": goal, "method": opt.method, "seed": opt.seed,
+        "metric": opt.metric,
+        "goal": goal,
+        "method": opt.method,
+        "seed": opt.seed,
         "constraints": list(opt.constraints),
         "variables": [{"path": v["path"], "unit": v["unit"], "low": v["low"], "high": v["high"]} for v in vars_],
-        "optimum": {"inputs": best["inputs"],
-                    "inputs_given": {p: plan.quantities[p].text(x) for p, x in best["inputs"].items()},
-                    "metric": best["metric"], "objective": best["objective"], "feasible": best["feasible"],
-                    "evaluation": best["evaluation"], "result": best["result"],
-                    "at_bound": {p: (x <= lo + 1e-9 * max(abs(lo), 1)) and "low" or (x >= hi - 1e-9 * max(abs(hi), 1)) and "high" or None
-                                 for (p, x), (lo, hi) in zip(best["inputs"].items(), bounds, strict=False)}},
-        "n_evaluations": len(history), "n_generations": gen["n"], "converged": bool(res.success),
+        "optimum": _optimum(best, plan, bounds),
+        "n_evaluations": len(history),
+        "n_generations": gen["n"],
+        "converged": bool(res.success),
         "message": str(res.message),
         "generations": generations,
         "history": [{k: h[k] for k in ("evaluation", "generation", "inputs", "objective", "metric", "feasible")} for h in history],

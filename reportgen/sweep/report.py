@@ -55,8 +55,7 @@ def _best_grid(r: dict) -> dict | None:
     """The grid design that passes every check and is best in the primary metric (lowest index on ties)."""
     m = r["metrics"][0]
     sign = 1 if r["metric_info"][m]["better"] != "higher" else -1
-    ok = [s for s in r["grid"]["samples"]
-          if s["metrics"] and s["metrics"].get(m) is not None and s["metrics"]["all_checks_passed"] == 1]
+    ok = [s for s in r["grid"]["samples"] if s["metrics"] and s["metrics"].get(m) is not None and s["metrics"]["all_checks_passed"] == 1]
     return min(ok, key=lambda s: (sign * s["metrics"][m], s["index"])) if ok else None
 
 
@@ -67,33 +66,35 @@ def sweep_view(sc, r: dict, figs: list | None = None) -> dict[str, Any]:
     base = r["base"]["result"]["metrics"]
     shown = [m for m in r["metrics"] if m != "all_checks_passed"]
     v: dict[str, Any] = {
-        "head": view.head(sc, kind="sweep", title_suffix="floating-track design sweep", kicker="design sweep",
-                          people=False),
-        "shown": shown, "grid_shown": shown[:4], "sens_shown": shown[:3],
-        "n_frequencies": len(r["frequency_hz"]), "f_max_hz": r["frequency_hz"][-1],
+        "head": view.head(sc, kind="sweep", title_suffix="floating-track design sweep", kicker="design sweep", people=False),
+        "shown": shown,
+        "grid_shown": shown[:4],
+        "sens_shown": shown[:3],
+        "n_frequencies": len(r["frequency_hz"]),
+        "f_max_hz": r["frequency_hz"][-1],
         "penalty": f"{PENALTY:g}",
         "figures": by_slot(figs, sfig.SLOTS),
         "best_grid": _best_grid(r) if "grid" in r else None,
     }
     if "grid" in r:
         v["n_grid_samples"] = len(r["grid"]["samples"])
-        v["grid_samples"] = [{**smp, "cells": [_cell(smp["metrics"], m) for m in v["grid_shown"]]}
-                             for smp in r["grid"]["samples"]]
+        v["grid_samples"] = [{**smp, "cells": [_cell(smp["metrics"], m) for m in v["grid_shown"]]} for smp in r["grid"]["samples"]]
     if r.get("sensitivity", {}).get("rows"):
-        v["sensitivity_rows"] = [{**row, "deltas": [_delta_cell(row, m, base[m]) for m in v["sens_shown"]]}
-                                 for row in r["sensitivity"]["rows"]]
+        v["sensitivity_rows"] = [
+            {**row, "deltas": [_delta_cell(row, m, base[m]) for m in v["sens_shown"]]} for row in r["sensitivity"]["rows"]
+        ]
     if "montecarlo" in r:
         mc = r["montecarlo"]
         v["mc_pass_percent"] = 100 * mc["pass_rate"]
         v["mc_metrics"] = [m for m in shown if m in mc["metric_statistics"]]
-        v["distributions"] = [{**d, "sd_percent": 100 * d["sd"] / d["mean"]} if "sd" in d else d
-                              for d in mc["distributions"]]
+        v["distributions"] = [{**d, "sd_percent": 100 * d["sd"] / d["mean"]} if "sd" in d else d for d in mc["distributions"]]
     if "optimisation" in r:
         o = r["optimisation"]["optimum"]
-        v["constraints"] = [(cid, {**c, "margin_mm": c["margin"] * 1000 if c["unit"] == "m" and c["margin"] is not None
-                                   else None}) for cid, c in o["result"]["constraints"].items()]
-        v["optimum_metrics"] = [{"name": m, "cell": _cell(o["result"]["metrics"], m)}
-                                for m in shown if m != r["optimisation"]["metric"]]
+        v["constraints"] = [
+            (cid, {**c, "margin_mm": c["margin"] * 1000 if c["unit"] == "m" and c["margin"] is not None else None})
+            for cid, c in o["result"]["constraints"].items()
+        ]
+        v["optimum_metrics"] = [{"name": m, "cell": _cell(o["result"]["metrics"], m)} for m in shown if m != r["optimisation"]["metric"]]
     return v
 
 
@@ -101,13 +102,25 @@ def render_html(sc, r: dict, figs: list, scenario_text: str, *, for_pdf: bool) -
     env = pipeline.template_env({"short": short, "unit": _unit})
     css = pipeline.stylesheet(sc.report.paper, for_pdf=for_pdf, extra=["sweep/sweep.css"])
     return env.get_template("sweep/report.html.j2").render(
-        r=r, v=sweep_view(sc, r, figs), figure_list=figs, sections=sections_for(r),
-        css=css, for_pdf=for_pdf, date=pipeline.report_date(sc), scenario_text=scenario_text)
+        r=r,
+        v=sweep_view(sc, r, figs),
+        figure_list=figs,
+        sections=sections_for(r),
+        css=css,
+        for_pdf=for_pdf,
+        date=pipeline.report_date(sc),
+        scenario_text=scenario_text,
+    )
 
 
 def render_sweep(sc, results: dict, scenario_text: str, out: Path) -> dict[str, Any]:
     """Render every output of the sweep into ``out`` atomically (base.yaml: the base design as read)."""
     figs = sfig.build_all(results)
-    return pipeline.publish(out, render_html=lambda for_pdf: render_html(sc, results, figs, scenario_text, for_pdf=for_pdf),
-                            figures=figs, results=results, scenario_text=scenario_text,
-                            copies={"base.yaml": sc._plan.base_text})
+    return pipeline.publish(
+        out,
+        render_html=lambda for_pdf: render_html(sc, results, figs, scenario_text, for_pdf=for_pdf),
+        figures=figs,
+        results=results,
+        scenario_text=scenario_text,
+        copies={"base.yaml": sc._plan.base_text},
+    )

@@ -19,8 +19,9 @@ def sweep_frequency_hz(model: Any) -> list[float]:
     return [float(x) for x in f]
 
 
-def compute_sweep(model: Any, scenario_text: str, *, workers: int | None = None, scheduler: str | None = None,
-                  progress: bool = True) -> dict[str, Any]:
+def compute_sweep(
+    model: Any, scenario_text: str, *, workers: int | None = None, scheduler: str | None = None, progress: bool = True
+) -> dict[str, Any]:
     from reportgen.compute import software_versions
     from reportgen.sweep.engine import run_sweep
     from reportgen.sweep.execution import runner_for

@@ -113,7 +113,8 @@ class Optimise(StrictModel):
     tolerance: float = Field(default=1e-3, gt=0)
     constraints: list[Constraint] = Field(
         default_factory=lambda: list(_DEFAULT_CONSTRAINTS),
-        description="design checks that must pass (checks the base design does not produce are ignored)")
+        description="design checks that must pass (checks the base design does not produce are ignored)",
+    )
 
     @model_validator(mode="after")
     def _metric(self) -> Optimise:
@@ -124,7 +125,9 @@ class Optimise(StrictModel):
 
 
 class SweepSection(StrictModel):
-    set: dict[str, Value | None] = Field(default_factory=dict, description="fields set (or removed with null) in the base for every variant")
+    set: dict[str, Value | None] = Field(
+        default_factory=dict, description="fields set (or removed with null) in the base for every variant"
+    )
     grid: list[Axis] = Field(default_factory=list, max_length=4)
     montecarlo: MonteCarlo | None = None
     optimise: Optimise | None = None

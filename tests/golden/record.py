@@ -33,10 +33,8 @@ def render_and_hash(name: str, workdir: Path) -> dict[str, str]:
     does) and return {relative path: sha256} of every file written."""
     out = workdir / name
     exe = Path(sys.executable).with_name("reportgen")
-    subprocess.run([str(exe), "report", f"scenarios/{name}.yaml", "-o", str(out)], cwd=ROOT,
-                   check=True, capture_output=True)
-    return {str(p.relative_to(out)): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(out.rglob("*")) if p.is_file()}
+    subprocess.run([str(exe), "report", f"scenarios/{name}.yaml", "-o", str(out)], cwd=ROOT, check=True, capture_output=True)
+    return {str(p.relative_to(out)): hashlib.sha256(p.read_bytes()).hexdigest() for p in sorted(out.rglob("*")) if p.is_file()}
 
 
 def main() -> None:

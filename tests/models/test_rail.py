@@ -129,8 +129,7 @@ def test_rigid_base_integrated_force_spectrum_static_and_high_frequency_limits(c
     # (int_0^inf du/(1 + u^4)^2 = 3 pi/(8 sqrt 2), Gradshteyn & Ryzhik 3.241.4)
     r0 = dataclasses.replace(rail, fastener_loss_factor=0.0)
     k1 = rl.kappa1(r0)
-    assert rl.rigid_base_integrated_force_spectrum(r0, L, 1e-3)[0] == pytest.approx(
-        3 * k1**0.25 / (8 * np.sqrt(2) * L), rel=1e-8)
+    assert rl.rigid_base_integrated_force_spectrum(r0, L, 1e-3)[0] == pytest.approx(3 * k1**0.25 / (8 * np.sqrt(2) * L), rel=1e-8)
     # far above omega_or (R = rho w^2 >> K_r): c = -R - j K_r delta_r lies just below the negative real axis,
     # c^(-3/4) -> R^(-3/4) e^(3 j pi/4), Im c^(-3/4) -> R^(-3/4)/sqrt 2, so the closed form tends to
     #   Pi_F/S_q -> |K_r*|^2 / (4 L K_r delta_r EI^(1/4) R^(3/4)),  a w^(-3/2) decay (15 dB/decade),
@@ -139,7 +138,6 @@ def test_rigid_base_integrated_force_spectrum_static_and_high_frequency_limits(c
     v = rl.rigid_base_integrated_force_spectrum(rail, L, f)
     kr = rail.fastener_stiffness * (1 - 1j * rail.fastener_loss_factor)
     big_r = rail.mass_per_length * (2 * np.pi * f[1]) ** 2
-    asym = abs(kr) ** 2 / (4 * L * rail.fastener_stiffness * rail.fastener_loss_factor
-                           * rail.bending_stiffness**0.25 * big_r**0.75)
+    asym = abs(kr) ** 2 / (4 * L * rail.fastener_stiffness * rail.fastener_loss_factor * rail.bending_stiffness**0.25 * big_r**0.75)
     assert v[1] == pytest.approx(asym, rel=1e-4)
     assert 10 * np.log10(v[0] / v[1]) == pytest.approx(15.0, abs=0.01)

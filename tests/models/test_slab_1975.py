@@ -49,10 +49,8 @@ def test_kappa2_forms_agree_and_match_appendix_a(case1):
     rail, slab = case1
     p = m.derived_parameters(rail, slab)
     # eq. 2.5c and the Appendix A form rho_s omega_or^2 / D are identical (K_s = rho_s omega_os^2)
-    k2_25c = float(m.slab_wavenumber_parameter(p.omega_or, p.omega_os, slab.support_stiffness,
-                                               slab.bending_stiffness))
-    k2_a = float(m.slab_wavenumber_parameter_appendix_a(slab.mass_per_area, p.omega_or,
-                                                        slab.bending_stiffness))
+    k2_25c = float(m.slab_wavenumber_parameter(p.omega_or, p.omega_os, slab.support_stiffness, slab.bending_stiffness))
+    k2_a = float(m.slab_wavenumber_parameter_appendix_a(slab.mass_per_area, p.omega_or, slab.bending_stiffness))
     assert k2_25c == pytest.approx(k2_a, rel=1e-12)
     # Appendix A prints kappa2 = .0430 ft^-4 together with D = 4.3e7 lb ft, while
     # E_s h^3/12 = 5.04e8/12 = 4.20e7 lb ft (the fixture). 4.3e7 is E_s h^3/(12(1 - mu^2))
@@ -61,8 +59,7 @@ def test_kappa2_forms_agree_and_match_appendix_a(case1):
     assert rel(k2_a * FT**4, 0.0430) < 0.025
     # ... and with Appendix A's own D = 4.3e7 lb ft it is within 0.5 %:
     d_a = 4.3e7 * LBF * FT
-    assert rel(float(m.slab_wavenumber_parameter_appendix_a(slab.mass_per_area, p.omega_or, d_a)) * FT**4,
-               0.0430) < 0.005
+    assert rel(float(m.slab_wavenumber_parameter_appendix_a(slab.mass_per_area, p.omega_or, d_a)) * FT**4, 0.0430) < 0.005
     assert 5.04e8 / 12 / (1 - 0.15**2) == pytest.approx(4.3e7, rel=0.001)
 
 
@@ -120,9 +117,13 @@ def test_group_slowness_matches_numerical_derivative(case1):
 
     def k_slab(w, n):  # alpha^4 = k^4 + gamma_n^4(k), eq. 2.4/2.5a, solved by brentq-free bisection
         from scipy.optimize import brentq
+
         a4 = p.kappa2 * (w**2 - p.omega_os**2) / p.omega_or**2
-        g = (lambda k: k**4 - a4) if n == 1 else (
-            lambda k: k**4 + (n * np.pi / L) ** 4 * ((1 - 0.5 / n) ** 4 + 2 * (k * L / (n * np.pi)) ** 2) - a4)
+        g = (
+            (lambda k: k**4 - a4)
+            if n == 1
+            else (lambda k: k**4 + (n * np.pi / L) ** 4 * ((1 - 0.5 / n) ** 4 + 2 * (k * L / (n * np.pi)) ** 2) - a4)
+        )
         return brentq(g, 0.0, 100.0, xtol=1e-14)
 
     w = 1.7 * p.omega_or
@@ -198,8 +199,9 @@ def test_light_damping_branches_and_validity(case1, case2):
     assert float(m.integrated_spectrum_light_damping(0.5 * p.omega_os, rail, slab)) == 0.0
     # the total of eq. 2.29a with one mode is the mode-1 term
     w = np.array([2.0, 20.0]) * p.omega_os
-    np.testing.assert_allclose(m.integrated_spectrum_light_damping_total(w, rail, slab, (1.0,)),
-                               m.integrated_spectrum_light_damping(w, rail, slab))
+    np.testing.assert_allclose(
+        m.integrated_spectrum_light_damping_total(w, rail, slab, (1.0,)), m.integrated_spectrum_light_damping(w, rail, slab)
+    )
     # Appendix A damping (dr = 0.2) exceeds the coupling 2 sqrt(beta) = 0.30: not light
     # (hand: 0.2 / (2*sqrt(0.02267)) = 0.664)
     assert m.damping_to_coupling_ratio(rail, slab) == pytest.approx(0.2 / (2 * np.sqrt(34 / 1500)), rel=1e-9)
@@ -239,6 +241,7 @@ def test_nonresonant_chained_closed_form_vs_quad(case1, ratio):
     rail, slab = case1
     ks, ds, L = slab.support_stiffness, slab.support_loss_factor, slab.width
     w = ratio * slab_wos(slab)
+
     def f(k):
         return _integrand_2_35(k, w, rail, slab)
 
@@ -281,8 +284,7 @@ def test_eq_2_36_tends_to_three_quarters_of_eq_2_39(case1):
     assert p.kappa1 / p.kappa2 == pytest.approx(1e-4, rel=0.01)
     w = 0.5 * p.omega_or
     assert m.nonresonant_valid(w, rail, slab)
-    ratio = float(m.nonresonant_integrated_spectrum_eq_2_36(w, rail, slab)
-                  / m.nonresonant_integrated_spectrum_eq_2_39(w, rail, slab))
+    ratio = float(m.nonresonant_integrated_spectrum_eq_2_36(w, rail, slab) / m.nonresonant_integrated_spectrum_eq_2_39(w, rail, slab))
     assert ratio == pytest.approx(0.75, rel=0.01)
 
 
@@ -291,7 +293,8 @@ def test_eq_2_39_dimensions_and_printed_form(case1):
     w = 300.0
     # as printed = L^2 x corrected (printed is dimensionless; corrected [m^-2])
     assert float(m.nonresonant_integrated_spectrum_eq_2_39_as_printed(w, rail, slab)) == pytest.approx(
-        float(m.nonresonant_integrated_spectrum_eq_2_39(w, rail, slab)) * slab.width**2, rel=1e-12)
+        float(m.nonresonant_integrated_spectrum_eq_2_39(w, rail, slab)) * slab.width**2, rel=1e-12
+    )
     # scaling test of dimensions: in feet-units the corrected value scales by FT^2
     # (m^-2 -> ft^-2) -- recompute eq. 2.39 by hand in ft with Appendix A numbers:
     k1_ft, L_ft = 0.0410, 10.0
@@ -308,8 +311,7 @@ def test_eq_2_39_reduces_to_eq_2_54_with_eq_2_50(case1):
     expected = tf2_250 * (1 + rail.fastener_loss_factor**2) * (k1 / 64) ** 0.25 / slab.width
     np.testing.assert_allclose(m.nonresonant_integrated_spectrum_eq_2_54(w, rail, slab), expected, rtol=1e-12)
     np.testing.assert_allclose(m.nonresonant_integrated_spectrum_eq_2_39(w, rail, slab), expected, rtol=1e-12)
-    np.testing.assert_allclose(m.nonresonant_integrated_spectrum_eq_2_54_as_printed(w, rail, slab),
-                               expected * slab.width**2, rtol=1e-12)
+    np.testing.assert_allclose(m.nonresonant_integrated_spectrum_eq_2_54_as_printed(w, rail, slab), expected * slab.width**2, rtol=1e-12)
 
 
 def test_nonresonant_validity_flags(case1):
@@ -326,9 +328,11 @@ def test_nonresonant_validity_flags(case1):
 def test_high_damping_total_is_sum(case1):
     rail, slab = case1
     w = np.array([200.0, 400.0])
-    np.testing.assert_allclose(m.integrated_spectrum_high_damping(w, rail, slab),
-                               m.integrated_spectrum_light_damping(w, rail, slab)
-                               + m.nonresonant_integrated_spectrum_eq_2_39(w, rail, slab), rtol=1e-12)
+    np.testing.assert_allclose(
+        m.integrated_spectrum_high_damping(w, rail, slab),
+        m.integrated_spectrum_light_damping(w, rail, slab) + m.nonresonant_integrated_spectrum_eq_2_39(w, rail, slab),
+        rtol=1e-12,
+    )
 
 
 # ---------------------------------------------------------------------------
@@ -349,8 +353,9 @@ def test_eq_2_53_is_product_of_two_sdof(case1):
     np.testing.assert_allclose(m.first_mode_zero_wavenumber_transmissibility(w, rail, slab), expected, rtol=1e-12)
     # §2.9: below the rail resonance it agrees with the SDOF model (rail factor -> 1 + O((w/wor)^2))
     w = np.array([20.0, 62.8, 100.0])
-    np.testing.assert_allclose(m.first_mode_zero_wavenumber_transmissibility(w, rail, slab),
-                               _sdof(w, wos, slab.support_loss_factor), rtol=0.03)
+    np.testing.assert_allclose(
+        m.first_mode_zero_wavenumber_transmissibility(w, rail, slab), _sdof(w, wos, slab.support_loss_factor), rtol=0.03
+    )
 
 
 def test_eq_2_53_is_chained_limit_of_exact_two_dof_at_kx0(case1):
@@ -391,8 +396,11 @@ def test_eq_2_55_corrected_and_printed(case1):
     expected = tf2 * (1 + rail.fastener_loss_factor**2) / (4.5 * FT * slab.width)
     np.testing.assert_allclose(m.nonresonant_integrated_spectrum_eq_2_55(w, rail, slab), expected, rtol=1e-12)
     # printed "L/4.5 with L in feet": 10 ft / 4.5
-    np.testing.assert_allclose(m.nonresonant_integrated_spectrum_eq_2_55_as_printed(w, rail, slab),
-                               tf2 * (1 + rail.fastener_loss_factor**2) * 10.0 / 4.5, rtol=1e-12)
+    np.testing.assert_allclose(
+        m.nonresonant_integrated_spectrum_eq_2_55_as_printed(w, rail, slab),
+        tf2 * (1 + rail.fastener_loss_factor**2) * 10.0 / 4.5,
+        rtol=1e-12,
+    )
 
 
 def test_eq_4_1_restored_square_root():
@@ -414,8 +422,12 @@ def test_rail_impedance_uncoupled_limit(case1):
     # beta -> 0 (slab 1e6 x heavier and stiffer, same omega_os): z_r -> impedance of an
     # infinite beam on an elastic foundation.
     rail, slab = case1
-    slab = replace(slab, mass_per_area=slab.mass_per_area * 1e6, support_stiffness=slab.support_stiffness * 1e6,
-                   bending_stiffness=slab.bending_stiffness * 1e6)
+    slab = replace(
+        slab,
+        mass_per_area=slab.mass_per_area * 1e6,
+        support_stiffness=slab.support_stiffness * 1e6,
+        bending_stiffness=slab.bending_stiffness * 1e6,
+    )
     ei, kr, rho = rail.bending_stiffness, rail.fastener_stiffness, rail.mass_per_length
     # below cut-on: Hetenyi, w(0) = P beta/(2k) = P/(8 EI beta^3), beta = ((K - rho w^2)/(4EI))^(1/4)
     for w in (100.0, 400.0):
@@ -443,6 +455,7 @@ def test_rail_impedance_coupled_below_slab_resonance_vs_quad(case1, w):
     b = rail.mass_per_length / (slab.width * slab.mass_per_area)
     kr4 = k1 * (w**2 / wor2 - 1)
     a4 = k2 * (w**2 - slab_wos(slab) ** 2) / wor2
+
     def f(k):
         return (k**4 - a4 + k2 * b) / ((k**4 - kr4) * (k**4 - a4 + k2 * b) - k1 * k2 * b)
 
@@ -465,6 +478,7 @@ def _exact_pf_impedance(w, rail, slab):
     kr4 = k1 * (w**2 / wor2 - 1)
     s4 = k2 * (w**2 - slab_wos(slab) ** 2) / wor2 - k2 * b
     u1, u2 = np.roots([1.0, -(kr4 + s4), kr4 * s4 - k1 * k2 * b])
+
     def g(u):
         return np.sqrt(2) if u < 0 else (1j - 1)
 
@@ -555,8 +569,7 @@ def test_uncoupled_rail_dispersion_is_beam_on_foundation(case1):
     from scipy.optimize import brentq
 
     w = 2.0 * np.sqrt(rail.fastener_stiffness / rail.mass_per_length)
-    kf = brentq(lambda x: rail.bending_stiffness * x**4 + rail.fastener_stiffness - rail.mass_per_length * w**2,
-                0.0, 50.0, xtol=1e-14)
+    kf = brentq(lambda x: rail.bending_stiffness * x**4 + rail.fastener_stiffness - rail.mass_per_length * w**2, 0.0, 50.0, xtol=1e-14)
     assert float(m.uncoupled_rail_dispersion(kf, kappa1)) == pytest.approx(4.0, rel=1e-12)
 
 
@@ -647,7 +660,6 @@ def test_light_damping_total_three_modes_matches_exact_mode_sum(case1, ratio):
     exact = [_exact_mode_n_pi(w, rail, slab, n, psi) for n, psi in enumerate(psis, start=1)]
     assert total == pytest.approx(sum(exact), rel=0.05)
     for n, psi in enumerate(psis, start=1):
-        assert float(m.integrated_spectrum_light_damping(w, rail, slab, n=n, psi=psi)) == pytest.approx(
-            exact[n - 1], rel=0.05)
+        assert float(m.integrated_spectrum_light_damping(w, rail, slab, n=n, psi=psi)) == pytest.approx(exact[n - 1], rel=0.05)
     # the higher modes matter here (the check is not carried by mode 1 alone)
     assert sum(exact[1:]) > 0.1 * exact[0]

@@ -95,8 +95,7 @@ def test_first_mode_kx0_transmissibility_eq_2_53(case1):
         wor2 = r2.fastener_stiffness / r2.mass_per_length
         wos2 = slab.support_stiffness / slab.mass_per_area
         t253 = np.sqrt(
-            wor2**2 * (1 + dr**2) / ((wor2 - w**2) ** 2 + dr**2 * wor2**2)
-            * wos2**2 * (1 + ds**2) / ((wos2 - w**2) ** 2 + ds**2 * wos2**2)
+            wor2**2 * (1 + dr**2) / ((wor2 - w**2) ** 2 + dr**2 * wor2**2) * wos2**2 * (1 + ds**2) / ((wos2 - w**2) ** 2 + ds**2 * wos2**2)
         )
         t = se.mode_transmissibility(r2, slab, 0.0, f)
         assert t.shape == (42, 25)
@@ -157,7 +156,9 @@ def test_coupled_dispersion(case1):
         p = ms.psi_y0[i]
         K[0, 0] = rail.bending_stiffness * k[i] ** 4 + rail.fastener_stiffness
         K[0, 1:] = K[1:, 0] = -rail.fastener_stiffness * p
-        K[1:, 1:] = np.diag(slab.width * (slab.bending_stiffness * ms.lam[i] + slab.support_stiffness)) + rail.fastener_stiffness * np.outer(p, p)
+        K[1:, 1:] = np.diag(
+            slab.width * (slab.bending_stiffness * ms.lam[i] + slab.support_stiffness)
+        ) + rail.fastener_stiffness * np.outer(p, p)
         s = 1 / np.sqrt(np.r_[rail.mass_per_length, np.full(N, slab.mass_per_area * slab.width)])
         ev = np.sqrt(np.linalg.eigvalsh(K * s[:, None] * s[None, :]))
         np.testing.assert_allclose(d.coupled[i, :6], ev[:6], rtol=1e-7)  # eigvalsh abs. precision ~ eps*||A||
@@ -252,8 +253,9 @@ def test_coupled_receptance_vs_independent_quadpack(case2):
 def _assembly(rail, slab, *, rails=1, foundation=None):
     from reportgen.models import track as tk
 
-    r = tk.Rail(rail.mass_per_length, rail.bending_stiffness,
-                tk.Fastener(rail.fastener_stiffness, rail.fastener_loss_factor), slab.rail_position)
+    r = tk.Rail(
+        rail.mass_per_length, rail.bending_stiffness, tk.Fastener(rail.fastener_stiffness, rail.fastener_loss_factor), slab.rail_position
+    )
     sec = tk.StripSection(slab.mass_per_area, slab.bending_stiffness, slab.width, slab.poisson_ratio)
     extra = {} if foundation is None else {"foundation": foundation}
     return tk.TrackAssembly(sec, (r,) * rails, tk.Support(slab.support_stiffness, slab.support_loss_factor), **extra)

@@ -14,6 +14,7 @@ from scipy import integrate
 from scipy.optimize import minimize_scalar
 
 from reportgen.models import static_track as st
+from reportgen.models import two_layer_track as tl
 
 FT = 0.3048
 LBF = 0.45359237 * 9.80665
@@ -48,8 +49,7 @@ def test_hetenyi_zeros_and_hogging(rail_a):
     assert abs(st.winkler_deflection(0.75 * math.pi / beta, p, ei, k)) < 1e-18
     assert abs(st.winkler_moment(0.25 * math.pi / beta, p, ei, k)) < 1e-10
     m0 = p / (4 * beta)
-    assert st.winkler_moment(-0.5 * math.pi / beta, p, ei, k) == pytest.approx(
-        -m0 * math.exp(-math.pi / 2), rel=1e-13)
+    assert st.winkler_moment(-0.5 * math.pi / beta, p, ei, k) == pytest.approx(-m0 * math.exp(-math.pi / 2), rel=1e-13)
 
 
 def test_hetenyi_equilibrium(rail_a):
@@ -71,8 +71,7 @@ def test_two_axle_superposition_by_hand():
     assert w[1] == pytest.approx(middle, rel=1e-14)
     m = st.train_moment(0.0, pos, 4.0, 0.25, 1.0)
     # M0 per wheel = P/(4 beta) = 0.5
-    assert m == pytest.approx(0.5 * (1.0 + math.exp(-2.0) * (math.cos(2.0) - math.sin(2.0))),
-                              rel=1e-14)
+    assert m == pytest.approx(0.5 * (1.0 + math.exp(-2.0) * (math.cos(2.0) - math.sin(2.0))), rel=1e-14)
 
 
 def test_axle_positions_fig_3_14():
@@ -96,12 +95,10 @@ def test_train_extremes_isolated_axles(rail_a):
     q = 120e3
     beta = (k / (4 * ei)) ** 0.25
     xs = np.linspace(0.0, 12.0 / beta, 20001)
-    r = st.train_extremes(xs, st.winkler_deflection(xs, 1.0, ei, k), st.winkler_moment(xs, 1.0, ei, k),
-                          [0.0, 50.0], q / 2, n_grid=200001)
+    r = st.train_extremes(xs, st.winkler_deflection(xs, 1.0, ei, k), st.winkler_moment(xs, 1.0, ei, k), [0.0, 50.0], q / 2, n_grid=200001)
     assert r["max_deflection"] == pytest.approx(q / 2 * beta / (2 * k), rel=1e-9)
     assert r["max_moment"] == pytest.approx(q / 2 / (4 * beta), rel=1e-9)
-    assert r["min_moment"] == pytest.approx(-q / 2 / (4 * beta) * math.exp(-math.pi / 2),
-                                            rel=1e-4)
+    assert r["min_moment"] == pytest.approx(-q / 2 / (4 * beta) * math.exp(-math.pi / 2), rel=1e-4)
 
 
 def test_train_extremes_bogie_exceeds_single(rail_a):
@@ -127,8 +124,7 @@ def test_train_extremes_bogie_exceeds_single(rail_a):
         d = np.abs(x - pos)
         return float(np.sum(60e3 * beta / (2 * k) * np.exp(-beta * d) * (np.cos(beta * d) + np.sin(beta * d))))
 
-    best = max(-minimize_scalar(lambda x: -w_train(x), bounds=(p, p + a), method="bounded",
-                                options={"xatol": 1e-9}).fun for p in pos[::2])
+    best = max(-minimize_scalar(lambda x: -w_train(x), bounds=(p, p + a), method="bounded", options={"xatol": 1e-9}).fun for p in pos[::2])
     # a grid maximum of the exact superposition cannot exceed the true one; the 1e-5 allows for linear
     # interpolation of tabulated single-wheel lines (convex there: overshoot <= (beta h)^2/8 ~ 5e-6 for a
     # table step h = 12/(2000 beta), the influence-line API on main) -- still 16 x tighter than the grid bound
@@ -146,18 +142,22 @@ def test_bending_stress():
 
 def test_floating_tie_series():
     # 1/k = 1/Kr + 2 a / k_pad; Kr = 3e7 N/m^2, k_pad = 6e7 N/m, a = 0.6 m
-    k = st.floating_tie_foundation_modulus(3.0e7, 6.0e7, 0.6)
+    k = tl.floating_tie_foundation_modulus(3.0e7, 6.0e7, 0.6)
     assert k == pytest.approx(1.0 / (1.0 / 3.0e7 + 1.2 / 6.0e7), rel=1e-14)
 
 
 # --- two-layer model --------------------------------------------------------
 
+
 def _args(case, **kw):
     rail, slab = case
-    d = dict(rail_bending_stiffness=rail.bending_stiffness,
-             fastener_stiffness=rail.fastener_stiffness,
-             slab_bending_stiffness=slab.bending_stiffness,
-             slab_width=slab.width, slab_support_stiffness=slab.support_stiffness)
+    d = dict(
+        rail_bending_stiffness=rail.bending_stiffness,
+        fastener_stiffness=rail.fastener_stiffness,
+        slab_bending_stiffness=slab.bending_stiffness,
+        slab_width=slab.width,
+        slab_support_stiffness=slab.support_stiffness,
+    )
     d.update(kw)
     return d
 
@@ -169,7 +169,7 @@ def test_two_layer_rigid_supports_is_hetenyi_on_fasteners(case1):
     # K_s -> infinity (finite, 1e8 x nominal): rail on K_r on rigid ground
     rail, slab = case1
     a = _args(case1, slab_support_stiffness=slab.support_stiffness * 1e8)
-    w = st.two_layer_rail_deflection(X, 5e4, **a)
+    w = tl.two_layer_rail_deflection(X, 5e4, **a)
     ref = st.winkler_deflection(X, 5e4, rail.bending_stiffness, rail.fastener_stiffness)
     np.testing.assert_allclose(w, ref, rtol=1e-6, atol=1e-12)
 
@@ -179,30 +179,27 @@ def test_two_layer_limp_slab_is_hetenyi_on_series_springs(case1):
     rail, slab = case1
     a = _args(case1, slab_bending_stiffness=0.0)
     k = 1.0 / (1.0 / rail.fastener_stiffness + 1.0 / (0.5 * slab.width * slab.support_stiffness))
-    w = st.two_layer_rail_deflection(X, 5e4, **a)
-    m = st.two_layer_rail_moment(X, 5e4, **a)
-    np.testing.assert_allclose(w, st.winkler_deflection(X, 5e4, rail.bending_stiffness, k),
-                               rtol=1e-8, atol=1e-14)
-    np.testing.assert_allclose(m, st.winkler_moment(X, 5e4, rail.bending_stiffness, k),
-                               rtol=1e-7, atol=1e-6)
+    w = tl.two_layer_rail_deflection(X, 5e4, **a)
+    m = tl.two_layer_rail_moment(X, 5e4, **a)
+    np.testing.assert_allclose(w, st.winkler_deflection(X, 5e4, rail.bending_stiffness, k), rtol=1e-8, atol=1e-14)
+    np.testing.assert_allclose(m, st.winkler_moment(X, 5e4, rail.bending_stiffness, k), rtol=1e-7, atol=1e-6)
 
 
 def test_two_layer_stiff_fasteners_is_composite_beam(case1):
     # K_r -> infinity (1e8 x nominal): beam EI_r + D L/2 on K_s L/2
     rail, slab = case1
     a = _args(case1, fastener_stiffness=rail.fastener_stiffness * 1e8)
-    w = st.two_layer_rail_deflection(X, 5e4, **a)
-    ref = st.winkler_deflection(X, 5e4, rail.bending_stiffness + 0.5 * slab.bending_stiffness * slab.width,
-                                0.5 * slab.width * slab.support_stiffness)
+    w = tl.two_layer_rail_deflection(X, 5e4, **a)
+    ref = st.winkler_deflection(
+        X, 5e4, rail.bending_stiffness + 0.5 * slab.bending_stiffness * slab.width, 0.5 * slab.width * slab.support_stiffness
+    )
     np.testing.assert_allclose(w, ref, rtol=1e-6, atol=1e-12)
 
 
 def test_two_layer_inf_limits_exact(case1):
     rail, slab = case1
-    w = st.two_layer_rail_deflection(X, 5e4, **_args(case1, slab_bending_stiffness=np.inf))
-    np.testing.assert_allclose(
-        w, st.winkler_deflection(X, 5e4, rail.bending_stiffness, rail.fastener_stiffness),
-        rtol=1e-13)
+    w = tl.two_layer_rail_deflection(X, 5e4, **_args(case1, slab_bending_stiffness=np.inf))
+    np.testing.assert_allclose(w, st.winkler_deflection(X, 5e4, rail.bending_stiffness, rail.fastener_stiffness), rtol=1e-13)
 
 
 def test_two_layer_against_brute_force_quadrature(case1):
@@ -210,18 +207,19 @@ def test_two_layer_against_brute_force_quadrature(case1):
     a = _args(case1)
     p = 5e4
     k = np.linspace(0.0, 60.0, 600001)
-    keff = st.two_layer_effective_modulus(k, a["fastener_stiffness"], a["slab_bending_stiffness"],
-                                          a["slab_width"], a["slab_support_stiffness"])
+    keff = tl.two_layer_effective_modulus(
+        k, a["fastener_stiffness"], a["slab_bending_stiffness"], a["slab_width"], a["slab_support_stiffness"]
+    )
     den = a["rail_bending_stiffness"] * k**4 + keff
     # x = 0: add the analytic tail int_kmax^inf dk/(EI k^4) = 1/(3 EI kmax^3)
     ref = (np.trapezoid(1.0 / den, k) + 1.0 / (3 * a["rail_bending_stiffness"] * 60.0**3)) / np.pi * p
-    assert st.two_layer_rail_deflection(0.0, p, **a) == pytest.approx(ref, rel=1e-9)
+    assert tl.two_layer_rail_deflection(0.0, p, **a) == pytest.approx(ref, rel=1e-9)
     for x in (1.0, 4.0):  # oscillating tail bounded by 1/(EI kmax^4 x): rel < 1e-6
         ref = np.trapezoid(np.cos(k * x) / den, k) / np.pi * p
-        assert st.two_layer_rail_deflection(x, p, **a) == pytest.approx(ref, rel=1e-6)
+        assert tl.two_layer_rail_deflection(x, p, **a) == pytest.approx(ref, rel=1e-6)
     # moment at x = 0: integrand ~ 1/k^2, add the analytic tail P/(pi k_max)
     ref = (np.trapezoid(a["rail_bending_stiffness"] * k**2 / den, k) + 1 / 60.0) / np.pi * p
-    assert st.two_layer_rail_moment(0.0, p, **a) == pytest.approx(ref, rel=1e-6)
+    assert tl.two_layer_rail_moment(0.0, p, **a) == pytest.approx(ref, rel=1e-6)
 
 
 def test_two_layer_equilibrium(case1):
@@ -230,7 +228,7 @@ def test_two_layer_equilibrium(case1):
     a = _args(case1)
     p = 5e4
     x = np.linspace(0.0, 60.0, 1201)
-    w = st.two_layer_rail_deflection(x, p, **a)
+    w = tl.two_layer_rail_deflection(x, p, **a)
     total = 2.0 * np.trapezoid(w, x)
     expected = p * (1.0 / rail.fastener_stiffness + 1.0 / (0.5 * slab.width * slab.support_stiffness))
     assert total == pytest.approx(expected, rel=2e-3)
@@ -251,7 +249,7 @@ def test_two_layer_effective_modulus_away_from_limits(case1):
         for k in (0.3 * k0, k0, 2.0 * k0):
             a = np.array([[kr, -kr], [-kr, kr + chi * L * (d * k**4 + ks)]])
             w_r, _ = np.linalg.solve(a, np.array([1.0, 0.0]))
-            got = float(st.two_layer_effective_modulus(k, kr, d, L, ks, chi))
+            got = float(tl.two_layer_effective_modulus(k, kr, d, L, ks, chi))
             assert got == pytest.approx(1.0 / w_r, rel=1e-12)
             # away from both limits: strictly softer than either layer alone
             assert got < min(kr, chi * L * (d * k**4 + ks))
@@ -260,20 +258,21 @@ def test_two_layer_effective_modulus_away_from_limits(case1):
 def test_two_layer_width_fraction_and_slab_stiffening(case1):
     rail, slab = case1
     p = 5e4
-    half = st.two_layer_rail_deflection(0.0, p, **_args(case1))
-    full = st.two_layer_rail_deflection(0.0, p, width_fraction=1.0, **_args(case1))
-    limp = st.two_layer_rail_deflection(0.0, p, **_args(case1, slab_bending_stiffness=0.0))
+    half = tl.two_layer_rail_deflection(0.0, p, **_args(case1))
+    full = tl.two_layer_rail_deflection(0.0, p, width_fraction=1.0, **_args(case1))
+    limp = tl.two_layer_rail_deflection(0.0, p, **_args(case1, slab_bending_stiffness=0.0))
     on_fasteners = st.winkler_deflection(0.0, p, rail.bending_stiffness, rail.fastener_stiffness)
     assert on_fasteners < full < half < limp
 
 
 def test_case2_stiffer_slab_deflects_less(case1, case2):
-    w1 = st.two_layer_rail_deflection(0.0, 5e4, **_args(case1))
-    w2 = st.two_layer_rail_deflection(0.0, 5e4, **_args(case2))
+    w1 = tl.two_layer_rail_deflection(0.0, 5e4, **_args(case1))
+    w2 = tl.two_layer_rail_deflection(0.0, 5e4, **_args(case2))
     assert w2 < w1
 
 
 # --- air, mass, checks --------------------------------------------------------
+
 
 def test_air_layer_stiffness():
     # gamma p0 = 1.4 * 101325 Pa = 1.41855e5 Pa; rho0 c0^2 at 20 C:

@@ -145,9 +145,12 @@ def test_eq_2_4_accuracy_measured(case1):
         j = 0 if n == 1 else n  # report numbering omits the rocking mode
         err = _eq_2_4_alpha_error(sm, kl, n, ms)
         i = int(np.argmax(err))
-        refined = minimize_scalar(lambda x, n=n: -_eq_2_4_alpha_error(sm, np.array([x]), n)[0],
-                                  bounds=(kl[max(i - 1, 1)], kl[min(i + 1, kl.size - 1)]), method="bounded",
-                                  options={"xatol": 1e-8})
+        refined = minimize_scalar(
+            lambda x, n=n: -_eq_2_4_alpha_error(sm, np.array([x]), n)[0],
+            bounds=(kl[max(i - 1, 1)], kl[min(i + 1, kl.size - 1)]),
+            method="bounded",
+            options={"xatol": 1e-8},
+        )
         assert -refined.fun >= err[i] - 1e-12  # the refinement can only raise the grid maximum
         # ... and by little: the grid resolves the peak (n >= 2: moved by < 1e-6). n = 1 peaks sharply at
         # kx L = 0.13, between grid points 0.10 and 0.15: the grid misses 4.1e-4 there (0.59 % -> 0.63 %).

@@ -70,8 +70,8 @@ def test_cross_mode_frequencies():
     assert modes["omega"][1] == pytest.approx(omega_os)
     g1 = BLEVINS[0] / ties.width
     assert modes["omega"][2] == pytest.approx(
-        math.sqrt((ties.bending_stiffness * g1**4 + ties.support_stiffness) / ties.mass_per_area),
-        rel=1e-8)
+        math.sqrt((ties.bending_stiffness * g1**4 + ties.support_stiffness) / ties.mass_per_area), rel=1e-8
+    )
     assert modes["psi_y0"][0] == 1.0
     assert modes["psi_y0"][1] == pytest.approx(math.sqrt(3) * (2 * 0.75 / 2.6 - 1))
     no_rock = t.tie_cross_modes(ties, 2, include_rocking=False)
@@ -81,8 +81,7 @@ def test_cross_mode_frequencies():
 @pytest.mark.parametrize("delta", [0.0, 0.05, 0.2, 0.5, 1.0, 3.0])
 def test_rail_integral_closed_form(delta):
     kappa1 = 4.75
-    num = integrate.quad(lambda k: 1.0 / ((1 + k**4 / kappa1) ** 2 + delta**2),
-                         -np.inf, np.inf, epsabs=0, epsrel=1e-12)[0] / (2 * math.pi)
+    num = integrate.quad(lambda k: 1.0 / ((1 + k**4 / kappa1) ** 2 + delta**2), -np.inf, np.inf, epsabs=0, epsrel=1e-12)[0] / (2 * math.pi)
     assert rl.rail_wavenumber_integral(kappa1, delta) == pytest.approx(num, rel=1e-10)
 
 
@@ -91,12 +90,12 @@ def test_rail_integral_factor_vs_published():
     k4 = kappa1**0.25
     # (1/2pi) * 3 pi/(4 sqrt2) * kappa1^(1/4) = 3 kappa1^(1/4)/(8 sqrt 2)
     assert rl.rail_wavenumber_integral(kappa1, form="delta0") == pytest.approx(
-        3 * math.pi / (4 * math.sqrt(2)) / (2 * math.pi) * k4, rel=1e-14)
+        3 * math.pi / (4 * math.sqrt(2)) / (2 * math.pi) * k4, rel=1e-14
+    )
     # printed (kappa1/64)^(1/4) = (1/2pi) int dk/(1 + k^4/kappa1) (first power)
     first_power = integrate.quad(lambda k: 1 / (1 + k**4 / kappa1), -np.inf, np.inf)[0] / (2 * math.pi)
     assert rl.rail_wavenumber_integral(kappa1, form="published") == pytest.approx(first_power, rel=1e-9)
-    ratio = rl.rail_wavenumber_integral(kappa1, form="published") / rl.rail_wavenumber_integral(
-        kappa1, form="delta0")
+    ratio = rl.rail_wavenumber_integral(kappa1, form="published") / rl.rail_wavenumber_integral(kappa1, form="delta0")
     assert ratio == pytest.approx(4.0 / 3.0, rel=1e-14)
 
 
@@ -108,8 +107,7 @@ def test_second_factor_appendix_a(case1):
     assert si == pytest.approx(1.5909, abs=1e-4)
     assert si == pytest.approx(t.eq_2_59_second_factor(10.0, 0.041), rel=1e-12)
     # correct factor: 3/4 of it
-    assert t.eq_2_59_second_factor(slab.width, rl.kappa1(rail), "delta0") == pytest.approx(
-        0.75 * si, rel=1e-14)
+    assert t.eq_2_59_second_factor(slab.width, rl.kappa1(rail), "delta0") == pytest.approx(0.75 * si, rel=1e-14)
     # "approximately two" holds for eq. 2.55's (kappa1/64)^(1/4) = 1/4.5 ft^-1:
     assert t.eq_2_59_second_factor(10.0, 64 / 4.5**4) == pytest.approx(10 / 4.5)
 
@@ -126,10 +124,9 @@ def test_eq_2_57_is_kx_integral_of_eq_2_56(tie_system):
     rail, ties = tie_system
     m = t.tie_cross_modes(ties, 3)
     val = integrate.quad(
-        lambda k: t.eq_2_56_force_spectrum(k, 0.0, rail, ties, m["gamma"], m["psi_y0"]).sum(),
-        -np.inf, np.inf, epsrel=1e-12)[0] / (2 * math.pi)
-    assert ties.width * val == pytest.approx(
-        t.eq_2_57_integrated_spectrum(0.0, rail, ties, m["gamma"], m["psi_y0"]), rel=1e-9)
+        lambda k: t.eq_2_56_force_spectrum(k, 0.0, rail, ties, m["gamma"], m["psi_y0"]).sum(), -np.inf, np.inf, epsrel=1e-12
+    )[0] / (2 * math.pi)
+    assert ties.width * val == pytest.approx(t.eq_2_57_integrated_spectrum(0.0, rail, ties, m["gamma"], m["psi_y0"]), rel=1e-9)
 
 
 def test_eq_2_58_vs_2_57(tie_system):
@@ -140,12 +137,10 @@ def test_eq_2_58_vs_2_57(tie_system):
     e58 = t.eq_2_58_integrated_spectrum(omega, rail, ties, g, psi)
     d = rail.fastener_loss_factor
     exact = rl.rail_wavenumber_integral(rl.kappa1(rail), d)
-    np.testing.assert_allclose(e58 / e57, (rl.kappa1(rail) / 64) ** 0.25 / ((1 + d**2) * exact),
-                               rtol=1e-12)
+    np.testing.assert_allclose(e58 / e57, (rl.kappa1(rail) / 64) ** 0.25 / ((1 + d**2) * exact), rtol=1e-12)
     # = 4/3 / (1 + 0.198 d^2 + ...) -> 1.32 for d = 0.2
     assert (e58 / e57)[0] == pytest.approx(1.3227, abs=1e-3)
-    np.testing.assert_allclose(
-        t.eq_2_58_integrated_spectrum(omega, rail, ties, g, psi, form="corrected"), e57)
+    np.testing.assert_allclose(t.eq_2_58_integrated_spectrum(omega, rail, ties, g, psi, form="corrected"), e57)
 
 
 def test_eq_2_59_is_first_mode_of_2_58(tie_system):
@@ -153,13 +148,11 @@ def test_eq_2_59_is_first_mode_of_2_58(tie_system):
     omega = np.linspace(0.0, 400.0, 9)
     e58 = t.eq_2_58_integrated_spectrum(omega, rail, ties, [0.0], [1.0])
     omega_os = math.sqrt(ties.support_stiffness / ties.mass_per_area)
-    e59 = t.eq_2_59_integrated_spectrum(omega, omega_os, ties.support_loss_factor, ties.width,
-                                        rl.kappa1(rail))
+    e59 = t.eq_2_59_integrated_spectrum(omega, omega_os, ties.support_loss_factor, ties.width, rl.kappa1(rail))
     np.testing.assert_allclose(e59, e58, rtol=1e-13)
     # first factor = SDOF T_F^2 of eq. 2.47
     tf2 = omega_os**4 * (1 + 0.15**2) / ((omega**2 - omega_os**2) ** 2 + 0.15**2 * omega_os**4)
-    np.testing.assert_allclose(e59 / t.eq_2_59_second_factor(ties.width, rl.kappa1(rail)), tf2,
-                               rtol=1e-12)
+    np.testing.assert_allclose(e59 / t.eq_2_59_second_factor(ties.width, rl.kappa1(rail)), tf2, rtol=1e-12)
 
 
 def test_higher_cross_mode_peaks(tie_system):
@@ -167,8 +160,7 @@ def test_higher_cross_mode_peaks(tie_system):
     m = t.tie_cross_modes(ties, 2)
     w2 = m["omega"][2]
     # eq. 2.58 has a resonance at the first elastic cross-mode
-    near = t.eq_2_58_integrated_spectrum(np.array([0.9 * w2, w2, 1.1 * w2]), rail, ties,
-                                         m["gamma"], m["psi_y0"])
+    near = t.eq_2_58_integrated_spectrum(np.array([0.9 * w2, w2, 1.1 * w2]), rail, ties, m["gamma"], m["psi_y0"])
     assert near[1] > near[0] and near[1] > near[2]
 
 
@@ -186,14 +178,11 @@ def test_eq_2_56_printed_formula_by_hand(tie_system):
     dr, ds = rail.fastener_loss_factor, ties.support_loss_factor
     for kx, w in ((0.7, 120.0), (2.0, 400.0), (0.1, 0.5 * math.sqrt(wos2))):
         got = t.eq_2_56_force_spectrum(kx, w, rail, ties, g, psi)
-        rail_f = wor2**2 * (1 + dr**2) / abs(wor2 * (1 - 1j * dr) + rail.bending_stiffness / rail.mass_per_length
-                                             * kx**4 - w**2) ** 2
-        tie_f = wos2**2 * (1 + ds**2) / np.abs(wos2 * (1 - 1j * ds) + ties.bending_stiffness / ties.mass_per_area
-                                               * g**4 - w**2) ** 2
+        rail_f = wor2**2 * (1 + dr**2) / abs(wor2 * (1 - 1j * dr) + rail.bending_stiffness / rail.mass_per_length * kx**4 - w**2) ** 2
+        tie_f = wos2**2 * (1 + ds**2) / np.abs(wos2 * (1 - 1j * ds) + ties.bending_stiffness / ties.mass_per_area * g**4 - w**2) ** 2
         np.testing.assert_allclose(got, rail_f * psi**2 * tie_f, rtol=1e-12)
         kr = rail.fastener_stiffness * (1 - 1j * dr)
-        assert rail_f == pytest.approx(abs(kr / (rail.bending_stiffness * kx**4 - rail.mass_per_length * w**2 + kr))
-                                       ** 2, rel=1e-12)
+        assert rail_f == pytest.approx(abs(kr / (rail.bending_stiffness * kx**4 - rail.mass_per_length * w**2 + kr)) ** 2, rel=1e-12)
         tf2 = wos2**2 * (1 + ds**2) / ((w**2 - wos2) ** 2 + ds**2 * wos2**2)  # eq. 2.47 squared
         assert tie_f[0] == pytest.approx(tf2, rel=1e-12) and g[0] == 0.0
 
@@ -207,8 +196,7 @@ def test_eq_2_57_printed_formula_with_quad(tie_system):
     g, psi = np.asarray(m["gamma"]), np.asarray(m["psi_y0"])
     k1 = rail.fastener_stiffness / rail.bending_stiffness
     dr, ds = rail.fastener_loss_factor, ties.support_loss_factor
-    integral = 2 * integrate.quad(lambda k: 1 / ((1 + k**4 / k1) ** 2 + dr**2), 0, np.inf, epsabs=0,
-                                  epsrel=1e-12)[0] / (2 * math.pi)
+    integral = 2 * integrate.quad(lambda k: 1 / ((1 + k**4 / k1) ** 2 + dr**2), 0, np.inf, epsabs=0, epsrel=1e-12)[0] / (2 * math.pi)
     omega = np.array([30.0, 150.0, float(m["omega"][2]), 900.0])
     wos2 = ties.support_stiffness / ties.mass_per_area
     den = (1 - omega[:, None] ** 2 / wos2 + ties.bending_stiffness / ties.support_stiffness * g**4) ** 2 + ds**2
@@ -220,8 +208,9 @@ def test_eq_2_57_printed_formula_with_quad(tie_system):
     # (partial fractions, see tests/models/test_rail.py): Im(c^(-3/4))/Im(c), here at w = 0.3 w_or.
     wor = math.sqrt(rail.fastener_stiffness / rail.mass_per_length)
     w = 0.3 * wor
-    v = integrate.quad(lambda k: t.eq_2_56_force_spectrum(k, w, rail, ties, g, psi).sum(), -np.inf, np.inf,
-                       epsabs=0, epsrel=1e-11)[0] / (2 * math.pi)
+    v = integrate.quad(lambda k: t.eq_2_56_force_spectrum(k, w, rail, ties, g, psi).sum(), -np.inf, np.inf, epsabs=0, epsrel=1e-11)[0] / (
+        2 * math.pi
+    )
     e57 = float(t.eq_2_57_integrated_spectrum(w, rail, ties, g, psi))
     kr = rail.fastener_stiffness * (1 - 1j * dr)
 

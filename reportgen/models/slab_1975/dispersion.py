@@ -87,7 +87,9 @@ def slab_resonance_frequency(support_stiffness: FloatOrArray, mass_per_area: Flo
     return cast(FloatArray, np.sqrt(np.asarray(support_stiffness, dtype=float) / np.asarray(mass_per_area, dtype=float)))
 
 
-def slab_wavenumber_parameter(omega_or: FloatOrArray, omega_os: FloatOrArray, support_stiffness: FloatOrArray, bending_stiffness: FloatOrArray) -> FloatArray:
+def slab_wavenumber_parameter(
+    omega_or: FloatOrArray, omega_os: FloatOrArray, support_stiffness: FloatOrArray, bending_stiffness: FloatOrArray
+) -> FloatArray:
     r"""Slab parameter :math:`\kappa_2`, eq. 2.5c of [1].
 
     .. math:: \kappa_2 = \left(\frac{\omega_{or}}{\omega_{os}}\right)^2 \frac{K_s}{D}
@@ -121,7 +123,9 @@ def slab_wavenumber_parameter(omega_or: FloatOrArray, omega_os: FloatOrArray, su
     return cast(FloatArray, ratio2 * np.asarray(support_stiffness, dtype=float) / np.asarray(bending_stiffness, dtype=float))
 
 
-def slab_wavenumber_parameter_appendix_a(mass_per_area: FloatOrArray, omega_or: FloatOrArray, bending_stiffness: FloatOrArray) -> FloatArray:
+def slab_wavenumber_parameter_appendix_a(
+    mass_per_area: FloatOrArray, omega_or: FloatOrArray, bending_stiffness: FloatOrArray
+) -> FloatArray:
     r"""Slab parameter in the form of Appendix A of [1]: :math:`\kappa_2 = \rho_s\omega_{or}^2/D`.
 
     Equal to eq. 2.5c whenever :math:`K_s = \rho_s\omega_{os}^2` (eq. 2.5b).
@@ -145,8 +149,10 @@ def slab_wavenumber_parameter_appendix_a(mass_per_area: FloatOrArray, omega_or: 
     >>> float(slab_wavenumber_parameter_appendix_a(2000.0, 100.0, 1.0e6))
     20.0
     """
-    return (cast(FloatArray, np.asarray(mass_per_area, dtype=float) * np.asarray(omega_or, dtype=float) ** 2
-            / np.asarray(bending_stiffness, dtype=float)))
+    return cast(
+        FloatArray,
+        np.asarray(mass_per_area, dtype=float) * np.asarray(omega_or, dtype=float) ** 2 / np.asarray(bending_stiffness, dtype=float),
+    )
 
 
 def mass_ratio(rail_mass_per_length: FloatOrArray, slab_mass_per_area: FloatOrArray, width: FloatOrArray) -> FloatArray:
@@ -171,8 +177,10 @@ def mass_ratio(rail_mass_per_length: FloatOrArray, slab_mass_per_area: FloatOrAr
     >>> float(mass_ratio(34.0, 150.0, 10.0))  # Appendix A in lb and ft: 0.0226
     0.02266666666666667
     """
-    return (cast(FloatArray, np.asarray(rail_mass_per_length, dtype=float)
-            / (np.asarray(width, dtype=float) * np.asarray(slab_mass_per_area, dtype=float))))
+    return cast(
+        FloatArray,
+        np.asarray(rail_mass_per_length, dtype=float) / (np.asarray(width, dtype=float) * np.asarray(slab_mass_per_area, dtype=float)),
+    )
 
 
 def derived_parameters(rail: RailParameters, slab: SlabParameters) -> DerivedParameters:
@@ -195,15 +203,14 @@ def derived_parameters(rail: RailParameters, slab: SlabParameters) -> DerivedPar
     return DerivedParameters(
         kappa1=rail_model.kappa1(rail),
         # eq. 2.5c in its Appendix A form (identical; also defined for K_s = 0)
-        kappa2=float(slab_wavenumber_parameter_appendix_a(slab.mass_per_area, omega_or,
-                                                          slab.bending_stiffness)),
+        kappa2=float(slab_wavenumber_parameter_appendix_a(slab.mass_per_area, omega_or, slab.bending_stiffness)),
         omega_or=omega_or,
         omega_os=omega_os,
         beta=float(mass_ratio(rail.mass_per_length, slab.mass_per_area, slab.width)),
     )
 
 
-def coupling_separation(kappa1: FloatOrArray, kappa2: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray=1.0) -> FloatArray:
+def coupling_separation(kappa1: FloatOrArray, kappa2: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray = 1.0) -> FloatArray:
     r"""Minimum separation of the coupled dispersion curves, eq. C.17 of [1].
 
     .. math:: \Delta_n = |\Lambda - 2\lambda_r|_{min} = 2\sqrt{\kappa_1\kappa_2\beta}\,\psi_n(y_0)
@@ -237,7 +244,7 @@ def coupling_separation(kappa1: FloatOrArray, kappa2: FloatOrArray, beta: FloatO
     return cast(FloatArray, 2.0 * np.sqrt(np.asarray(kappa1) * np.asarray(kappa2) * np.asarray(beta)) * np.asarray(psi))
 
 
-def coupling_separation_as_printed(kappa1: FloatOrArray, kappa2: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray=1.0) -> FloatArray:
+def coupling_separation_as_printed(kappa1: FloatOrArray, kappa2: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray = 1.0) -> FloatArray:
     r"""Eq. 2.13a of [1] as printed: :math:`\Delta_n = 2\sqrt{\kappa_1\kappa_2}\,\beta\,\psi_n(y_0)`.
 
     Dimensionally valid but not the root separation of eq. C.10c; kept for

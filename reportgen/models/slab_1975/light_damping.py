@@ -64,7 +64,9 @@ def uncoupled_rail_dispersion(kx: FloatOrArray, kappa1: FloatOrArray) -> FloatAr
     return (np.asarray(kx, dtype=float) ** 4 + kappa1) / kappa1
 
 
-def uncoupled_slab_dispersion(kx: FloatOrArray, n: int, width: float, kappa2: FloatOrArray, omega_os: FloatOrArray, omega_or: FloatOrArray) -> FloatArray:
+def uncoupled_slab_dispersion(
+    kx: FloatOrArray, n: int, width: float, kappa2: FloatOrArray, omega_os: FloatOrArray, omega_or: FloatOrArray
+) -> FloatArray:
     r"""Uncoupled slab-mode dispersion curve :math:`\Lambda_s = \omega^2/\omega_{or}^2`, eq. 2.30b of [1].
 
     :math:`\Lambda_s = [k_x^4 + \gamma_n^4 + \kappa_2\,\omega_{os}^2/\omega_{or}^2]/\kappa_2`,
@@ -100,7 +102,7 @@ def uncoupled_slab_dispersion(kx: FloatOrArray, n: int, width: float, kappa2: Fl
     return (kx**4 + g4 + kappa2 * (omega_os / omega_or) ** 2) / kappa2
 
 
-def coupling_tau(lambda_r: FloatOrArray, lambda_s: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray=1.0) -> FloatArray:
+def coupling_tau(lambda_r: FloatOrArray, lambda_s: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray = 1.0) -> FloatArray:
     r"""Coupling parameter :math:`\tau`, eq. 2.30e of [1].
 
     :math:`\tau = |\Lambda_r - \Lambda_s|\,[(\Lambda_r - \Lambda_s)^2 + 4\beta\psi_n^2]^{-1/2}`
@@ -130,7 +132,14 @@ def coupling_tau(lambda_r: FloatOrArray, lambda_s: FloatOrArray, beta: FloatOrAr
     return cast(FloatArray, np.abs(d) / np.sqrt(d**2 + 4.0 * beta * psi**2))
 
 
-def damping_bandwidths(tau: FloatOrArray, loss_rail: FloatOrArray, loss_slab: FloatOrArray, omega_os: FloatOrArray, omega_or: FloatOrArray, beta: FloatOrArray, psi: FloatOrArray = 1.0,
+def damping_bandwidths(
+    tau: FloatOrArray,
+    loss_rail: FloatOrArray,
+    loss_slab: FloatOrArray,
+    omega_os: FloatOrArray,
+    omega_or: FloatOrArray,
+    beta: FloatOrArray,
+    psi: FloatOrArray = 1.0,
 ) -> tuple[FloatOrArray, FloatOrArray]:
     r"""Damping bandwidths :math:`\Delta_r, \Delta_s` of the coupled modes, eq. 2.30c/d of [1].
 
@@ -225,9 +234,7 @@ def _slab_branch_kx(
     return np.sqrt(k2), a
 
 
-def slab_group_slowness(
-    omega: FloatOrArray, n: int, width: float, omega_os: float, omega_or: float, kappa2: float
-) -> FloatArray:
+def slab_group_slowness(omega: FloatOrArray, n: int, width: float, omega_os: float, omega_or: float, kappa2: float) -> FloatArray:
     r""":math:`dk_x/d\omega` on the uncoupled dispersion curve of slab mode ``n``, eq. 2.31b/c of [1].
 
     .. math::
@@ -275,7 +282,9 @@ def slab_group_slowness(
         return omega * kappa2 / (2.0 * omega_or**2) / (a * k)
 
 
-def integrated_spectrum_light_damping(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, n: int=1, psi: FloatOrArray=1.0) -> FloatArray:
+def integrated_spectrum_light_damping(
+    omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, n: int = 1, psi: FloatOrArray = 1.0
+) -> FloatArray:
     r"""Resonant integrated spectrum of mode ``n`` for light damping, eq. 2.29b/c of [1].
 
     .. math::
@@ -337,21 +346,29 @@ def integrated_spectrum_light_damping(omega: FloatOrArray, rail: RailParameters,
         lam_s = uncoupled_slab_dispersion(k_r, n, width, p.kappa2, p.omega_os, p.omega_or)
         tau = coupling_tau(big_omega, lam_s, p.beta, psi)
         d_r, d_s = damping_bandwidths(tau, dr_, ds_, p.omega_os, p.omega_or, p.beta, psi)
-        term_r = (rail_group_slowness(omega, p.omega_or, p.kappa1) * p.omega_or**2
-                  / (d_r * omega * ((big_omega - lam_s) ** 2 + coupling + (d_r + d_s) ** 2)))
+        term_r = (
+            rail_group_slowness(omega, p.omega_or, p.kappa1)
+            * p.omega_or**2
+            / (d_r * omega * ((big_omega - lam_s) ** 2 + coupling + (d_r + d_s) ** 2))
+        )
         # slab branch: Lambda_s = Omega
         k_s, _ = _slab_branch_kx(omega, n, width, p.omega_os, p.omega_or, p.kappa2)
         lam_r = uncoupled_rail_dispersion(k_s, p.kappa1)
         tau = coupling_tau(lam_r, big_omega, p.beta, psi)
         d_r, d_s = damping_bandwidths(tau, dr_, ds_, p.omega_os, p.omega_or, p.beta, psi)
-        term_s = (slab_group_slowness(omega, n, width, p.omega_os, p.omega_or, p.kappa2) * p.omega_or**2
-                  / (d_s * omega * ((lam_r - big_omega) ** 2 + coupling + (d_r + d_s) ** 2)))
+        term_s = (
+            slab_group_slowness(omega, n, width, p.omega_os, p.omega_or, p.kappa2)
+            * p.omega_or**2
+            / (d_s * omega * ((lam_r - big_omega) ** 2 + coupling + (d_r + d_s) ** 2))
+        )
     reduced = np.where(np.isnan(term_r), 0.0, term_r) + np.where(np.isnan(term_s), 0.0, term_s)
     eps = (p.omega_os / p.omega_or) ** 2
     return cast(FloatArray, 0.5 / width * eps**2 * psi**2 * (1.0 + ds_**2) * reduced)
 
 
-def integrated_spectrum_light_damping_total(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi_values: Sequence[float] = (1.0,)) -> FloatArray:
+def integrated_spectrum_light_damping_total(
+    omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi_values: Sequence[float] = (1.0,)
+) -> FloatArray:
     r"""Total resonant integrated spectrum :math:`\Pi_F/S_q = \sum_n \Pi_{F_n}/S_q`, eq. 2.29a of [1].
 
     Parameters

@@ -154,8 +154,14 @@ def nonresonant_integrated_spectrum_chained(omega: FloatOrArray, rail: RailParam
     p_r = -p.kappa1 * (1.0 - 1j * dr_ - w2 / p.omega_or**2)
     p_s = p.kappa2 / p.omega_or**2 * (w2 - p.omega_os**2 * (1.0 - 1j * ds_))
     integral = _int_product_of_poles([p_r, np.conj(p_r), p_s, np.conj(p_s)]).real
-    pre = (p.omega_os**4 * (1.0 + slab.support_loss_factor**2) * (1.0 + rail.fastener_loss_factor**2)
-           * p.kappa1**2 * p.kappa2**2 / (slab.width * p.omega_or**4))
+    pre = (
+        p.omega_os**4
+        * (1.0 + slab.support_loss_factor**2)
+        * (1.0 + rail.fastener_loss_factor**2)
+        * p.kappa1**2
+        * p.kappa2**2
+        / (slab.width * p.omega_or**4)
+    )
     return pre * integral / (2.0 * np.pi)
 
 
@@ -192,8 +198,7 @@ def nonresonant_integrated_spectrum_eq_2_36(omega: FloatOrArray, rail: RailParam
     p_s = p.kappa2 * w2 / p.omega_or**2 * (1.0 + 1j * ds_ * p.omega_os**2 / w2)
     scale = p.kappa1**2 * (p.kappa2 * w2 / p.omega_or**2) ** 2
     integral = scale * _int_product_of_poles([p_r, np.conj(p_r), p_s, np.conj(p_s)]).real
-    pre = (p.omega_os**4 / w2**2 * (1.0 + slab.support_loss_factor**2)
-           * (1.0 + rail.fastener_loss_factor**2) / slab.width)
+    pre = p.omega_os**4 / w2**2 * (1.0 + slab.support_loss_factor**2) * (1.0 + rail.fastener_loss_factor**2) / slab.width
     return pre * integral / (2.0 * np.pi)
 
 
@@ -239,8 +244,13 @@ def nonresonant_integrated_spectrum_eq_2_39_as_printed(omega: FloatOrArray, rail
     """
     p = derived_parameters(rail, slab)
     omega = np.asarray(omega, dtype=float)
-    return ((p.omega_os / omega) ** 4 * (1.0 + slab.support_loss_factor**2)
-            * (1.0 + rail.fastener_loss_factor**2) * _published_rail_integral(p.kappa1) * slab.width)
+    return (
+        (p.omega_os / omega) ** 4
+        * (1.0 + slab.support_loss_factor**2)
+        * (1.0 + rail.fastener_loss_factor**2)
+        * _published_rail_integral(p.kappa1)
+        * slab.width
+    )
 
 
 def nonresonant_valid(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> NDArray[np.bool_]:
@@ -267,9 +277,9 @@ def nonresonant_valid(omega: FloatOrArray, rail: RailParameters, slab: SlabParam
     """
     p = derived_parameters(rail, slab)
     omega = np.asarray(omega, dtype=float)
-    return ((omega > p.omega_os) & (omega < p.omega_or)
-            & (p.kappa1 / p.kappa2 < (omega / p.omega_or) ** 2)
-            & (rail.fastener_loss_factor < 1.0))
+    return (
+        (omega > p.omega_os) & (omega < p.omega_or) & (p.kappa1 / p.kappa2 < (omega / p.omega_or) ** 2) & (rail.fastener_loss_factor < 1.0)
+    )
 
 
 def integrated_spectrum_high_damping(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:
@@ -283,8 +293,7 @@ def integrated_spectrum_high_damping(omega: FloatOrArray, rail: RailParameters, 
     numpy.ndarray or float
         :math:`\Pi_F/S_q` [m^-2].
     """
-    return (integrated_spectrum_light_damping(omega, rail, slab, n=1, psi=1.0)
-            + nonresonant_integrated_spectrum_eq_2_39(omega, rail, slab))
+    return integrated_spectrum_light_damping(omega, rail, slab, n=1, psi=1.0) + nonresonant_integrated_spectrum_eq_2_39(omega, rail, slab)
 
 
 # ---------------------------------------------------------------------------
@@ -321,8 +330,9 @@ def first_mode_zero_wavenumber_transmissibility(omega: FloatOrArray, rail: RailP
         :math:`T_{n=1,k_x=0}` [-] (amplitude, the square root of eq. 2.53).
     """
     p = derived_parameters(rail, slab)
-    return cast(FloatArray, np.sqrt(_sdof_t2(omega, p.omega_or, rail.fastener_loss_factor)
-                   * _sdof_t2(omega, p.omega_os, slab.support_loss_factor)))
+    return cast(
+        FloatArray, np.sqrt(_sdof_t2(omega, p.omega_or, rail.fastener_loss_factor) * _sdof_t2(omega, p.omega_os, slab.support_loss_factor))
+    )
 
 
 def nonresonant_integrated_spectrum_eq_2_54(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters) -> FloatArray:

@@ -51,9 +51,7 @@ def _impedance_2_18(omega: FloatOrArray, rail: RailParameters, slab: SlabParamet
     return cast(ComplexArray, z)
 
 
-def rail_impedance_first_mode(
-    omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi1: float = 1.0
-) -> ComplexArray:
+def rail_impedance_first_mode(omega: FloatOrArray, rail: RailParameters, slab: SlabParameters, psi1: float = 1.0) -> ComplexArray:
     r"""Rail driving-point impedance with first-slab-mode interaction, eq. 2.18/2.19 of [1].
 
     .. math::

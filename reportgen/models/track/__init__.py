@@ -13,5 +13,15 @@ from reportgen.models.track.parts import (
     TrackAssembly,
 )
 
-__all__ = ["BondedSection", "Fastener", "Foundation", "Rail", "RigidFoundation", "Section", "StripSection",
-           "Support", "TieSection", "TrackAssembly"]
+__all__ = [
+    "BondedSection",
+    "Fastener",
+    "Foundation",
+    "Rail",
+    "RigidFoundation",
+    "Section",
+    "StripSection",
+    "Support",
+    "TieSection",
+    "TrackAssembly",
+]

@@ -32,8 +32,7 @@ from reportgen.models.track.parts import StripSection, TieSection, TrackAssembly
 
 FloatArray = NDArray[np.float64]
 
-__all__ = ["CrossModes", "StripModalTable", "KxIndependentModes", "TieModes", "tie_cross_modes", "cross_modes",
-           "bending_and_psi"]
+__all__ = ["CrossModes", "StripModalTable", "KxIndependentModes", "TieModes", "tie_cross_modes", "cross_modes", "bending_and_psi"]
 
 
 class CrossModes(Protocol):
@@ -45,7 +44,6 @@ class CrossModes(Protocol):
     def bending(self, kx: ArrayLike) -> FloatArray: ...
 
     def psi_y0(self, kx: ArrayLike) -> FloatArray: ...
-
 
 
 class StripModalTable:
@@ -77,7 +75,8 @@ class StripModalTable:
         # The table depends only on the strip geometry (width, Poisson ratio, rail
         # position), the discretisation and the k_x grid: cached (see _strip_table).
         self.k_table, self.gamma4_table, self.psi_table, self._spline = _strip_table(
-            self.width, float(slab.poisson_ratio), float(slab.rail_position), int(n_elements), float(k_max), int(n_table))
+            self.width, float(slab.poisson_ratio), float(slab.rail_position), int(n_elements), float(k_max), int(n_table)
+        )
 
     def _eval(self, kx: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
         k = np.abs(np.asarray(kx, dtype=float))
@@ -100,8 +99,9 @@ class StripModalTable:
 
 
 @lru_cache(maxsize=16)
-def _strip_table(width: float, poisson_ratio: float, rail_position: float, n_elements: int, k_max: float,
-                 n_table: int) -> tuple[FloatArray, FloatArray, FloatArray, Any]:
+def _strip_table(
+    width: float, poisson_ratio: float, rail_position: float, n_elements: int, k_max: float, n_table: int
+) -> tuple[FloatArray, FloatArray, FloatArray, Any]:
     """Strip cross-modes on the sinh-graded table grid and their spline (read-only, cached).
 
     Keyed by exactly the inputs the mode shapes depend on, so a cached table is
@@ -120,7 +120,6 @@ def _strip_table(width: float, poisson_ratio: float, rail_position: float, n_ele
     for a in (k_table, gamma4, psi):
         a.flags.writeable = False
     return k_table, gamma4, psi, spline
-
 
 
 class KxIndependentModes:
@@ -167,7 +166,6 @@ def bending_and_psi(modes: Any, k: ArrayLike) -> tuple[FloatArray, FloatArray]:
     return modes.bending(k), modes.psi_y0(k)
 
 
-
 class TieModes(KxIndependentModes):
     """Cross-modes of smeared ties (§2.10): the free-free strip at :math:`k_x = 0`.
 
@@ -197,8 +195,7 @@ def tie_cross_modes(ties: TieSection, rail_position: float, n_elements: int = 20
     >>> round(float(m.gamma4[2] ** 0.25 * 2.5), 3)
     4.73
     """
-    geometry = SlabParameters(ties.mass_per_area, ties.cross_bending_stiffness, ties.width, ties.poisson_ratio,
-                              1.0, 0.0, rail_position)
+    geometry = SlabParameters(ties.mass_per_area, ties.cross_bending_stiffness, ties.width, ties.poisson_ratio, 1.0, 0.0, rail_position)
     m0 = StripModes(geometry, n_elements=n_elements).solve(0.0)
     g4 = np.maximum(m0.gamma4[0], 0.0)
     return TieModes(ties.width, ties.cross_bending_stiffness, g4, m0.psi_y0[0])

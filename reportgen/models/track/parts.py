@@ -314,6 +314,7 @@ class TrackAssembly:
         sec, sup = self.section, self.support
         if isinstance(sec, BondedSection) or sup is None:
             raise NotImplementedError("a bonded section has no floating part: use the rigid-base reference models")
-        slab = SlabParameters(sec.mass_per_area, sec.bending_stiffness, sec.width, sec.poisson_ratio,
-                              sup.stiffness_per_area, sup.loss_factor, rail.position)
+        slab = SlabParameters(
+            sec.mass_per_area, sec.bending_stiffness, sec.width, sec.poisson_ratio, sup.stiffness_per_area, sup.loss_factor, rail.position
+        )
         return rail.parameters(), slab

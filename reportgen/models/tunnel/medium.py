@@ -51,9 +51,7 @@ class ElasticMedium:
             raise ValueError("loss_factor must be >= 0")
 
     @classmethod
-    def from_wave_speeds(
-        cls, p_wave_speed: float, s_wave_speed: float, density: float, loss_factor: float = 0.0
-    ) -> ElasticMedium:
+    def from_wave_speeds(cls, p_wave_speed: float, s_wave_speed: float, density: float, loss_factor: float = 0.0) -> ElasticMedium:
         """Medium from its (undamped) body-wave speeds c_p, c_s [m/s] and density [kg/m^3].
 
         Uses mu = rho c_s^2, lambda + 2 mu = rho c_p^2, E = mu (3 lambda + 2 mu)/(lambda + mu),

@@ -55,6 +55,7 @@ FArray = npt.NDArray[np.float64]
 #: D = diag(1, -1, 1) on (r, theta, x): H_{-n} = D H_n D.
 REFLECT: FArray = np.array([1.0, -1.0, 1.0])
 
+
 @dataclass(frozen=True)
 class Tunnel:
     """Circular lined tunnel in a full space.
@@ -174,14 +175,10 @@ def solve_ring_modes(tunnel: Tunnel, xi: npt.ArrayLike, omega: float, n: npt.Arr
     col = np.max(np.abs(mat), axis=-2, keepdims=True)
     sol = np.linalg.solve(mat / col, np.broadcast_to(rhs, mat.shape[:-2] + (9, 3)) / row)
     coef = sol / np.swapaxes(col, -1, -2)
-    return RingModeSolution(
-        tunnel=tunnel, omega=float(omega), xi=xi_a, n=n_a, coefficients=coef, tables=(lining, soil)
-    )
+    return RingModeSolution(tunnel=tunnel, omega=float(omega), xi=xi_a, n=n_a, coefficients=coef, tables=(lining, soil))
 
 
-def ring_mode_displacement(
-    tunnel: Tunnel, xi: npt.ArrayLike, omega: float, n: npt.ArrayLike, traction: npt.ArrayLike, r: float
-) -> CArray:
+def ring_mode_displacement(tunnel: Tunnel, xi: npt.ArrayLike, omega: float, n: npt.ArrayLike, traction: npt.ArrayLike, r: float) -> CArray:
     """Displacement (u_r, u_theta, u_x) at radius r for a ring-mode traction on the inner surface.
 
     The load on the lining at r = a is t e^{i n theta} e^{i xi x} e^{-i omega t} with amplitude vector

@@ -77,9 +77,7 @@ def _arc_factor(n: FArray, width: float, radius: float) -> FArray:
     return np.asarray(np.sinc(n * width / (2.0 * np.pi * radius)), dtype=float)
 
 
-def _sum_ring_modes(
-    terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int, floor: float = 0.0
-) -> tuple[CArray, int]:
+def _sum_ring_modes(terms: Callable[[FArray], CArray], rtol: float, n_start: int, n_max: int, floor: float = 0.0) -> tuple[CArray, int]:
     """Sum terms(n) (n on axis 0) over n = 0..N, adding blocks of max(8, N/2) modes until the last block changes
     the sum by less than rtol times max(its largest magnitude, floor)."""
     n_hi = n_start
@@ -310,10 +308,7 @@ def receiver_response_xi(
 
     def terms(n: FArray) -> CArray:
         sol = solve_ring_modes(tunnel, xi, omega, n)
-        per = [
-            _soil_terms(sol, float(ri), float(ti), support_width, source_theta)
-            for ri, ti in zip(rr, tt, strict=True)
-        ]
+        per = [_soil_terms(sol, float(ri), float(ti), support_width, source_theta) for ri, ti in zip(rr, tt, strict=True)]
         return np.stack(per, axis=2)  # (n, X, R, 3)
 
     return _sum_ring_modes(terms, rtol, 8, n_max, floor)
