@@ -207,10 +207,10 @@ def _dispersion(rail: RailParameters, slab: SlabParameters, f_max: float) -> dic
     k_top = float(((rail.mass_per_length * w_top**2 - rail.fastener_stiffness) / rail.bending_stiffness) ** 0.25)
     kx = np.linspace(0.0, k_top, 241)
     disp = slab_exact.coupled_dispersion(rail, slab, kx, n_elements=N_ELEMENTS)
-    slab_approx = []
-    for n in (1, 2, 3, 4):
-        g4 = cross_modes_1975.cross_wavenumber(kx, n, slab.width) ** 4
-        slab_approx.append(np.sqrt(np.maximum(slab.bending_stiffness * (kx**4 + g4) + slab.support_stiffness, 0) / slab.mass_per_area))
+    slab_approx = [
+        cross_modes_1975.slab_mode_frequency(kx, n, slab.width, slab.bending_stiffness, slab.support_stiffness, slab.mass_per_area)
+        for n in (1, 2, 3, 4)
+    ]
     # the rail curve for three fastener stiffnesses (Fig. 2.2): x 1/4, x 1, x 4
     rail_family = [
         (

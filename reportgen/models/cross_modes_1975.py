@@ -35,6 +35,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
+    "slab_mode_frequency",
     "cross_wavenumber",
     "cross_wavenumber4_coefficients",
     "alpha_times_width",
@@ -190,6 +191,50 @@ def cut_on_frequency(n: ArrayLike, width: float, omega_os: float, omega_or: floa
     modes = _mode_numbers(n, 1, "eq. 2.6")
     extra = (omega_or / omega_os) ** 2 / kappa2 * (np.pi / width * (modes - 0.5)) ** 4
     return np.asarray(omega_os * np.sqrt(1.0 + np.where(modes == 1, 0.0, extra)), dtype=float)
+
+
+def slab_mode_frequency(
+    kx: ArrayLike, n: int, width: float, bending_stiffness: float, support_stiffness: float, mass_per_area: float
+) -> FloatArray:
+    r"""Uncoupled slab cross-mode ``n`` dispersion curve :math:`\omega_n(k_x)` [rad/s], eq. 2.4 with eq. 2.5 of [1].
+
+    .. math:: \omega_n^2 = \frac{D\,[k_x^4 + \gamma_n^4(k_x)] + K_s}{\rho_s}
+
+    (the slab curves of Figs. 2.3 and 2.7 before coupling to the rail), with
+    :math:`\gamma_n` from :func:`cross_wavenumber`; negative squares are clipped to 0.
+    The same curve in the normalised form of eq. 2.30b is
+    :func:`reportgen.models.slab_1975.uncoupled_slab_dispersion`.
+
+    Parameters
+    ----------
+    kx : array_like
+        Along-track wavenumber [rad/m].
+    n : int
+        Report mode number (1: translation).
+    width : float
+        :math:`L` [m].
+    bending_stiffness : float
+        :math:`D` [N m].
+    support_stiffness : float
+        :math:`K_s` [N/m^3].
+    mass_per_area : float
+        :math:`\rho_s` [kg/m^2].
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`\omega_n` [rad/s].
+
+    Examples
+    --------
+    At :math:`k_x = 0` mode 1 is the rigid-slab resonance :math:`\sqrt{K_s/\rho_s}`:
+
+    >>> float(slab_mode_frequency(0.0, 1, 3.0, 1.0e7, 4.0e6, 400.0)[()])
+    100.0
+    """
+    k = np.asarray(kx, dtype=float)
+    g4 = cross_wavenumber(k, n, width) ** 4
+    return np.asarray(np.sqrt(np.maximum(bending_stiffness * (k**4 + g4) + support_stiffness, 0) / mass_per_area), dtype=float)
 
 
 def mode_shape_large_kx(y: ArrayLike, n: ArrayLike, width: float, normalization: Literal["edge", "unit"] = "edge") -> FloatArray:

@@ -87,3 +87,18 @@ def test_mode_shape_large_kx_against_exact_strip_modes(case1):
         assert cm.mode_shape_large_kx(0.0, n, L) == -1.0 and p[1, 0, n] < 0
     # several modes at once: shape n.shape + y.shape
     assert cm.mode_shape_large_kx(y, np.array([2, 3, 4]), L).shape == (3, y.size)
+
+
+def test_slab_mode_frequency_limits():
+    # Hand values (no code under test on the right-hand side): D = 2e7 N m, K_s = 4e6 N/m^3,
+    # rho_s = 500 kg/m^2, L = 3 m.
+    d, ks, rho, width = 2.0e7, 4.0e6, 500.0, 3.0
+    # kx = 0, mode 1 (gamma_1 = 0): the rigid-slab resonance sqrt(K_s/rho_s) (eq. 2.5b)
+    assert cm.slab_mode_frequency(0.0, 1, width, d, ks, rho)[()] == pytest.approx(np.sqrt(ks / rho), rel=1e-15)
+    # kx = 0, mode n: omega^2 = omega_os^2 + (D/rho)(pi (n - 1/2)/L)^4, the cut-on of eq. 2.6 with eq. 2.5c
+    for n in (2, 3, 4):
+        want = np.sqrt(ks / rho + d / rho * (np.pi * (n - 0.5) / width) ** 4)
+        assert cm.slab_mode_frequency(0.0, n, width, d, ks, rho)[()] == pytest.approx(want, rel=1e-13)
+    # large kx, mode 1: the bending of a beam on a foundation, omega^2 -> (D kx^4 + K_s)/rho
+    kx = 40.0
+    assert cm.slab_mode_frequency(kx, 1, width, d, ks, rho)[()] == pytest.approx(np.sqrt((d * kx**4 + ks) / rho), rel=1e-15)
