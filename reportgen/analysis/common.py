@@ -6,7 +6,6 @@ from typing import Any
 
 import numpy as np
 
-from reportgen.analysis.parts import air_stiffness_per_area, pad_stiffness_per_area, support_damping
 from reportgen.models import sdof
 from reportgen.scenario import Q, Scenario
 
@@ -35,17 +34,6 @@ def scenario_inputs(model, prefix: str = "") -> list[dict[str, Any]]:
         elif isinstance(value, float) and not isinstance(value, bool) and not path.startswith("report."):
             rows.append({"field": path, "given": repr(value), "si": value, "si_unit": "1"})
     return rows
-
-
-def support_stiffness_per_area(sc: Scenario) -> float:
-    """K_s [N/m^3] of the scenario's supports plus entrained air (see :mod:`reportgen.analysis.parts`)."""
-    return pad_stiffness_per_area(sc) + air_stiffness_per_area(sc)
-
-
-def damping_on_grid(sc: Scenario, f: np.ndarray, f0: float) -> tuple[str, np.ndarray]:
-    """Support damping on the grid: ('solid', loss factor) or ('viscous', damping ratio) (``f0`` unused)."""
-    d = support_damping(sc)
-    return d.kind, d.on_grid(f)
 
 
 def sdof_transmissibility(kind: str, f, f0, damping):

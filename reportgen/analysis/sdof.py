@@ -109,14 +109,31 @@ def bands_in_range(f_min: float, f_max: float, fraction: int = 3) -> bands.Bands
     return bands.Bands(*(np.asarray(a)[keep] for a in b))
 
 
-def sdof_band_table(damping: SupportDamping, f0: float, band_range_hz: tuple[float, float]) -> dict[str, Any]:
-    """SDOF insertion loss in one-third-octave and octave bands (energy average of |T_F|^2
-    over each band of IEC 61260-1, the analytic T_F of eq. 2.47/2.49 with the design's damping)."""
+def _transmissibility_function(damping: SupportDamping, f0: float) -> Any:
+    """f [Hz] -> |T_F| of eq. 2.47/2.49 with the design's (possibly tabulated) damping."""
 
     def t_of_f(freq):
         d = damping.on_grid(np.asarray(freq, dtype=float))
         return sdof_transmissibility(damping.kind, freq, f0, d)
 
+    return t_of_f
+
+
+def weighted_transmissibility_db(parts: DesignParts, band_hz: tuple[float, float]) -> float:
+    """10 log10 of the energy average of T_F^2 (eq. 2.47/2.49) over one band [dB], integrated
+    analytically (65537 points), as the SDOF octave bands are: a single number that does
+    not depend on the frequency grid (the §2.11 band-weighted SDOF level)."""
+    f0 = float(sdof.resonance_frequency(parts.support_stiffness_per_area, parts.mass_per_area))
+    t_of_f = _transmissibility_function(parts.damping, f0)
+    lo, hi = band_hz
+    t2 = bands.band_energy_average_function(t_of_f, np.array([lo]), np.array([hi]), points_per_band=65537)
+    return float(10.0 * np.log10(t2[0]))
+
+
+def sdof_band_table(damping: SupportDamping, f0: float, band_range_hz: tuple[float, float]) -> dict[str, Any]:
+    """SDOF insertion loss in one-third-octave and octave bands (energy average of |T_F|^2
+    over each band of IEC 61260-1, the analytic T_F of eq. 2.47/2.49 with the design's damping)."""
+    t_of_f = _transmissibility_function(damping, f0)
     out = {}
     for name, fraction in (("third_octave", 3), ("octave", 1)):
         b = bands_in_range(*band_range_hz, fraction)

@@ -19,16 +19,13 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
-
 import reportgen
-from reportgen.analysis.common import damping_on_grid, sdof_transmissibility, support_stiffness_per_area
+from reportgen.analysis import sdof as sdof_analysis
+from reportgen.analysis.parts import build_parts
 from reportgen.analysis.slab import WEIGHTED_RANGE_HZ
 from reportgen.comparison.prose import conclusion as prose_conclusion
 from reportgen.compute import RESULTS_SCHEMA_VERSION, software_versions
 from reportgen.compute import compute as design_compute
-from reportgen.models import bands
-from reportgen.models import sdof as sdof_model
 from reportgen.results import ComparisonResults, DesignResults
 from reportgen.scenario import sha256_text
 
@@ -53,22 +50,6 @@ def _neg(a: float | None) -> float | None:
     return None if a is None else -float(a)
 
 
-def _sdof_weighted_db(sc: Any) -> float | None:
-    """10 log10 of the band energy average of T_F^2 over 10-175 Hz, integrated analytically
-    (the design's own damping model, eq. 2.47/2.49), as the SDOF octave bands are: a single
-    number that does not depend on the frequency grid."""
-    lo, hi = WEIGHTED_RANGE_HZ
-    f0 = float(sdof_model.resonance_frequency(support_stiffness_per_area(sc), sc.track.mass_per_area_si))
-    kind, _ = damping_on_grid(sc, np.array([lo]), f0)
-
-    def t_of_f(freq: Any) -> Any:
-        _, d = damping_on_grid(sc, np.asarray(freq, dtype=float), f0)
-        return sdof_transmissibility(kind, freq, f0, d)
-
-    t2 = bands.band_energy_average_function(t_of_f, np.array([lo]), np.array([hi]), points_per_band=65537)
-    return float(10.0 * np.log10(t2[0]))
-
-
 def _design_entry(d: Any, sc: Any, r: dict[str, Any], overridden: bool) -> dict[str, Any]:
     der = r["derived"]
     has_exact = "integrated_force_exact_db" in r["spectra"]
@@ -83,7 +64,7 @@ def _design_entry(d: Any, sc: Any, r: dict[str, Any], overridden: bool) -> dict[
         "bands_nominal_hz": list(BANDS),
         "sdof_transmissibility_octave_db": [_neg(_band_value(sdof_oct, "sdof_insertion_loss_db", b)) for b in BANDS],
         "integrated_force_exact_octave_db": [_band_value(slab_oct, "exact_db", b) for b in BANDS] if has_exact else None,
-        "sdof_transmissibility_10_175_db": _sdof_weighted_db(sc),
+        "sdof_transmissibility_10_175_db": sdof_analysis.weighted_transmissibility_db(build_parts(sc), WEIGHTED_RANGE_HZ),
         "integrated_force_10_175_db": der.get("integrated_force_10_175_hz_db"),
         "insertion_loss_exact_10_175_db": der.get("insertion_loss_10_175_hz_db"),
         "max_rail_deflection_m": der.get("max_rail_deflection_m"),
