@@ -3,10 +3,16 @@
 Benchmarks measure; tests never assert timings.
 """
 
+import os
 import runpy
 import sys
 import time
 from pathlib import Path
+
+# One BLAS thread, as the CLI runs (reportgen/cli.py): small dense eigenproblems are
+# slower with several threads on a shared 2-core machine. Set before numpy is imported.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
 HERE = Path(__file__).resolve().parent
 
