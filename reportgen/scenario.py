@@ -342,16 +342,6 @@ class Ties(StrictModel):
         assert self.youngs_modulus is not None and self.depth is not None  # validated
         return self.youngs_modulus.si * self.width.si * self.depth.si**3 / 12.0
 
-    @property
-    def mass_per_area_si(self) -> float:
-        """rho_s = m/(length x spacing) [kg/m^2], smeared along the track."""
-        return self.mass_si / (self.length.si * self.spacing.si)
-
-    @property
-    def cross_bending_stiffness_per_length_si(self) -> float:
-        """D_y = EI/spacing [N m], the smeared cross-track plate rigidity."""
-        return self.bending_stiffness_si / self.spacing.si
-
 
 def _check_rail_inside(rail: Rail, length: Q, what: str) -> None:
     if not rail.position.si < length.si:
@@ -366,11 +356,6 @@ class FloatingSlabTrack(StrictModel):
     slab: Slab
     support: Support
     rail: Rail | None = None
-
-    @property
-    def mass_per_area_si(self) -> float:
-        """Mass per unit area of the slab [kg/m^2]."""
-        return self.slab.mass_per_area_si
 
     @property
     def width_si(self) -> float | None:
@@ -412,11 +397,6 @@ class FloatingTiesTrack(StrictModel):
     ties: Ties
     support: Support
     rail: Rail
-
-    @property
-    def mass_per_area_si(self) -> float:
-        """Mass per unit area of the ties smeared along the track [kg/m^2]."""
-        return self.ties.mass_per_area_si
 
     @property
     def width_si(self) -> float:

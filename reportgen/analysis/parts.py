@@ -13,7 +13,7 @@ from typing import Any, Literal
 
 import numpy as np
 
-from reportgen.models import sdof
+from reportgen.models import sdof, ties_1975
 from reportgen.models.static_track import air_layer_stiffness
 from reportgen.models.track import Fastener, Rail, StripSection, Support, TieSection, TrackAssembly
 from reportgen.scenario import FloatingSlabTrack, FloatingTiesTrack, Q, Scenario
@@ -104,7 +104,7 @@ def air_stiffness_per_area(sc: Scenario) -> float:
 def pad_stiffness_per_area(sc: Scenario) -> float:
     """Stiffness of the supports themselves [N/m^3] from whichever description the scenario gives (eq. 2.5b inverted)."""
     sup, tr = sc.track.support, sc.track
-    m = tr.mass_per_area_si
+    m = mass_per_area(tr)
     if sup.stiffness_per_area is not None:
         return sup.stiffness_per_area.si
     if sup.stiffness_per_length is not None:
@@ -134,9 +134,16 @@ def _strip_section(tr: FloatingSlabTrack) -> StripSection:
 
 def _tie_section(tr: FloatingTiesTrack) -> TieSection:
     t = tr.ties
-    return TieSection(
-        t.mass_per_area_si, t.cross_bending_stiffness_per_length_si, t.length.si, t.poisson_ratio, t.spacing.si, t.width.si, t.mass_si
-    )
+    rho, d_y = ties_1975.smear_ties(t.length.si, t.spacing.si, t.mass_si, t.bending_stiffness_si)
+    return TieSection(rho, d_y, t.length.si, t.poisson_ratio, t.spacing.si, t.width.si, t.mass_si)
+
+
+def mass_per_area(tr: FloatingSlabTrack | FloatingTiesTrack) -> float:
+    """rho_s [kg/m^2] of the floating element: the slab's, or the ties smeared (§2.10, ``ties_1975.smear_ties``)."""
+    if isinstance(tr, FloatingTiesTrack):
+        t = tr.ties
+        return ties_1975.smear_ties(t.length.si, t.spacing.si, t.mass_si, t.bending_stiffness_si)[0]
+    return tr.slab.mass_per_area_si
 
 
 #: ``track.system`` -> the cross-section of its full model.
@@ -161,5 +168,5 @@ def build_parts(sc: Scenario) -> DesignParts:
     damping = support_damping(sc)
     z = sc.track.rail.section_modulus if sc.track.rail is not None else None
     return DesignParts(
-        sc.track.mass_per_area_si, sc.track.width_si, pad, air, damping, _track(sc, pad + air, damping), None if z is None else z.si
+        mass_per_area(sc.track), sc.track.width_si, pad, air, damping, _track(sc, pad + air, damping), None if z is None else z.si
     )

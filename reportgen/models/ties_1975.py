@@ -63,6 +63,7 @@ from reportgen.models.strip_modes import cut_on_frequencies
 
 __all__ = [
     "tie_mass",
+    "smear_ties",
     "smeared_tie_parameters",
     "free_free_beam_roots",
     "cross_mode_wavenumbers",
@@ -111,6 +112,35 @@ def tie_mass(density: ArrayLike, depth: ArrayLike, length: ArrayLike, width: Arr
         * np.asarray(length, dtype=float)
         * np.asarray(width, dtype=float),
     )
+
+
+def smear_ties(tie_length: float, tie_spacing: float, tie_mass: float, tie_bending_stiffness: float) -> tuple[float, float]:
+    r"""Mass per area and cross-track rigidity of floating ties smeared into a plate (§2.10 of [1]_).
+
+    .. math:: \rho_s = \frac{m}{\ell a}, \qquad D_y = \frac{EI_{tie}}{a}
+
+    Parameters
+    ----------
+    tie_length : float
+        :math:`\ell`, tie length across the track [m].
+    tie_spacing : float
+        :math:`a`, centre-to-centre spacing along the track [m].
+    tie_mass : float
+        Mass of one tie [kg].
+    tie_bending_stiffness : float
+        :math:`EI_{tie}` for bending across the track [N m^2].
+
+    Returns
+    -------
+    tuple of float
+        :math:`\rho_s` [kg/m^2] and :math:`D_y` [N m].
+
+    Examples
+    --------
+    >>> smear_ties(2.5, 0.625, 450.0, 4.0e6)
+    (288.0, 6400000.0)
+    """
+    return float(tie_mass) / (tie_length * tie_spacing), float(tie_bending_stiffness) / tie_spacing
 
 
 def smeared_tie_parameters(
@@ -177,9 +207,10 @@ def smeared_tie_parameters(
     if not 0.0 <= rail_position <= tie_length:
         raise ValueError("rail position must lie on the tie")
     area = tie_length * tie_spacing
+    mass_per_area, cross_rigidity = smear_ties(tie_length, tie_spacing, tie_mass, tie_bending_stiffness)
     return SlabParameters(
-        mass_per_area=float(tie_mass) / area,
-        bending_stiffness=float(tie_bending_stiffness) / tie_spacing,
+        mass_per_area=mass_per_area,
+        bending_stiffness=cross_rigidity,
         width=float(tie_length),
         poisson_ratio=float(poisson_ratio),
         support_stiffness=float(pad_stiffness_per_tie) / area,
