@@ -1,0 +1,154 @@
+"""Moving loads on a beam on a Winkler foundation against closed forms (reportgen.models.moving_load, issue 9).
+
+Independent values:
+
+* Hetényi (1946), *Beams on Elastic Foundation*, §2: static point load,
+  w = P λ/(2k) e^{-λ|x|} (cos λx + sin λ|x|), λ = (k/(4EI))^{1/4}.
+* Moving load (Mathews 1958/1959; Fryba 1972, ch. 1): the steady state is the inverse transform of
+  1/D(ξ) with D(ξ) = EI ξ^4 − m(Ω + vξ)^2 − j c (Ω + vξ) + k. No closed form was at hand from a source, so
+  the independent value is built here by residues: for s ≥ 0 close the contour in the upper half plane,
+  W(s) = jP Σ_{Im ξ_j > 0} e^{jξ_j s}/D'(ξ_j); for s < 0 the lower one, W(s) = −jP Σ_{Im ξ_j < 0} e^{jξ_j s}/D'(ξ_j),
+  with ξ_j the roots of the quartic D (numpy.roots). The velocity field multiplies each term by −j(Ω + vξ_j);
+  the dissipated power c ∫ |V|^2 ds of these exponentials is integrated in closed form.
+* Critical speed c_cr = (4kEI/m^2)^{1/4} (Mathews 1958; Fryba 1972): the undamped quartic at Ω = 0 has real
+  roots exactly when v > c_cr.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from reportgen.models.moving_load import (
+    critical_speed,
+    minimum_phase_velocity,
+    moving_frame_wavenumber,
+    moving_load_response,
+    power_input,
+    winkler_beam_dispersion,
+    winkler_beam_receptance,
+)
+
+# rail-like beam on pads: UIC60-like EI and mass, a soft Winkler support
+EI, M, K = 6.4e6, 60.0, 1.0e8
+LAM = (K / (4.0 * EI)) ** 0.25  # [rad/m], Hetényi's λ
+C_CR = (4.0 * K * EI / M**2) ** 0.25  # [m/s], written out again here (not the function under test)
+C10 = 0.1 * 2.0 * np.sqrt(K * M)  # 10 % of critical viscous damping [N s/m^2]
+XI_MAX = 400.0 * LAM
+
+
+def _receptance(c: float):
+    return lambda xi, w: winkler_beam_receptance(xi, w, EI, M, K, c)
+
+
+def _residue_terms(v: float, omega_load: float, c: float, p: float = 1.0):
+    """Roots of the moving-frame quartic and the residue amplitudes of W and of the velocity."""
+    coeffs = [EI, 0.0, -M * v**2, -2.0 * M * omega_load * v - 1j * c * v, K - M * omega_load**2 - 1j * c * omega_load]
+    roots = np.roots(coeffs)
+    d_prime = 4.0 * EI * roots**3 - 2.0 * M * v * (omega_load + v * roots) - 1j * c * v
+    up = roots.imag > 0
+    amp = np.where(up, 1j * p, -1j * p) / d_prime
+    vel = amp * (-1j * (omega_load + v * roots))
+    return roots, up, amp, vel
+
+
+def _residue_field(s, v, omega_load, c, velocity=False):
+    roots, up, amp, vel = _residue_terms(v, omega_load, c)
+    a = vel if velocity else amp
+    s = np.asarray(s, dtype=float)[:, None]
+    side = np.where(s >= 0, up[None, :], ~up[None, :])
+    return np.sum(np.where(side, a[None, :] * np.exp(1j * roots[None, :] * s), 0.0), axis=1)
+
+
+def _residue_dissipation(v, omega_load, c):
+    """c ∫ |V(s)|^2 ds over the whole line, each half a double sum of exponential integrals."""
+    roots, up, _, vel = _residue_terms(v, omega_load, c)
+    total = 0.0
+    for mask, sign in ((up, 1.0), (~up, -1.0)):
+        r, a = roots[mask], vel[mask]
+        total += np.sum(sign * 1j * np.outer(a, a.conj()) / (r[:, None] - r.conj()[None, :])).real
+    return c * total
+
+
+def test_moving_frame_wavenumber():
+    # ξ = (ω − Ω)/v by hand: (100 − 40)/30 = 2
+    assert moving_frame_wavenumber(100.0, 40.0, 30.0) == pytest.approx(2.0)
+
+
+def test_stationary_load_is_hetenyi():
+    # Hetényi 1946, §2: static point load on an undamped Winkler beam (speed 0, Ω = 0)
+    x = np.linspace(-6.0, 6.0, 49)
+    expected = LAM / (2.0 * K) * np.exp(-LAM * np.abs(x)) * (np.cos(LAM * x) + np.sin(LAM * np.abs(x)))
+    got = moving_load_response(_receptance(0.0), x, 0.0, xi_max=XI_MAX)
+    np.testing.assert_allclose(got.real, expected, rtol=0, atol=1e-7 * expected.max())
+    assert np.max(np.abs(got.imag)) < 1e-7 * expected.max()
+
+
+def test_undamped_subcritical_load_against_residues_and_symmetric():
+    # undamped, v = c_cr/2: residue closed form; Fryba 1972 ch. 1: the undamped subcritical deflection is
+    # symmetric about the load
+    v = 0.5 * C_CR
+    s = np.linspace(-8.0, 8.0, 65)
+    expected = _residue_field(s, v, 0.0, 0.0)
+    got = moving_load_response(_receptance(0.0), s, v, xi_max=XI_MAX)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6 * np.abs(expected).max())
+    np.testing.assert_allclose(got.real, got.real[::-1], rtol=0, atol=1e-6 * np.abs(expected).max())
+
+
+@pytest.mark.parametrize("fraction", [0.3, 0.9, 1.2])
+def test_damped_constant_load_against_residues(fraction):
+    # damped Winkler beam below, near and above the critical speed: residue closed form
+    v = fraction * C_CR
+    s = np.linspace(-10.0, 10.0, 81)
+    expected = _residue_field(s, v, 0.0, C10)
+    got = moving_load_response(_receptance(C10), s, v, xi_max=XI_MAX)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6 * np.abs(expected).max())
+
+
+@pytest.mark.parametrize("omega_load", [2.0 * np.pi * 100.0, 2.0 * np.pi * 300.0])
+def test_harmonic_moving_load_against_residues(omega_load):
+    # a harmonic load below (100 Hz) and above (300 Hz) the cut-on sqrt(k/m) = 205 Hz, at 50 m/s
+    s = np.linspace(-10.0, 10.0, 81)
+    for velocity in (False, True):
+        expected = _residue_field(s, 50.0, omega_load, C10, velocity)
+        got = moving_load_response(
+            _receptance(C10), s, 50.0, xi_max=XI_MAX, load_frequency=omega_load, quantity="velocity" if velocity else "displacement"
+        )
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6 * np.abs(expected).max())
+
+
+@pytest.mark.parametrize(
+    ("v", "omega_load", "p"), [(0.5 * C_CR, 0.0, 1.0e5), (50.0, 2.0 * np.pi * 100.0, 2.0e4), (80.0, 2.0 * np.pi * 300.0, 1.0e4)]
+)
+def test_energy_balance_power_input_equals_dissipation(v, omega_load, p):
+    # the power of the load (force x material velocity under it, from the wavenumber integral) equals the power
+    # dissipated in the viscous foundation, c ∫ <(∂w/∂t)^2> ds, from the residue closed form (issue 9: 1e-4)
+    pin = power_input(_receptance(C10), v, xi_max=XI_MAX, load_frequency=omega_load, amplitude=p)
+    factor = 1.0 if omega_load == 0.0 else 0.5  # time average of a harmonic field
+    dissipated = factor * p**2 * _residue_dissipation(v, omega_load, C10)
+    assert pin > 0.0
+    assert pin == pytest.approx(dissipated, rel=1e-4)
+
+
+def test_critical_speed_closed_form_and_quartic():
+    assert critical_speed(EI, M, K) == pytest.approx(C_CR, rel=1e-15)
+    # Mathews 1958: the undamped moving-frame quartic EI ξ^4 − m v^2 ξ^2 + k has real roots iff v > c_cr
+    for fraction, has_real in ((0.999, False), (1.001, True)):
+        roots = np.roots([EI, 0.0, -M * (fraction * C_CR) ** 2, 0.0, K])
+        assert bool(np.any(np.abs(roots.imag) < 1e-9 * np.abs(roots))) is has_real
+
+
+def test_minimum_phase_velocity_is_the_critical_speed():
+    # min ω(ξ)/ξ of ω^2 = (EI ξ^4 + k)/m equals (4kEI/m^2)^{1/4}, at ξ = (k/EI)^{1/4} (minimise by hand)
+    c_min, xi_at = minimum_phase_velocity(lambda x: winkler_beam_dispersion(x, EI, M, K), 1e-3, 1e3)
+    assert c_min == pytest.approx(C_CR, rel=1e-9)
+    assert xi_at == pytest.approx((K / EI) ** 0.25, rel=1e-4)
+
+
+def test_minimum_phase_velocity_takes_the_lowest_branch():
+    # two branches: the beam's and a non-dispersive one at 300 m/s (< c_cr): the minimum is 300 m/s
+    def branches(x):
+        return np.stack([winkler_beam_dispersion(x, EI, M, K), 300.0 * x])
+
+    c_min, _ = minimum_phase_velocity(branches, 1e-3, 1e3)
+    assert c_min == pytest.approx(300.0, rel=1e-9)
