@@ -45,6 +45,7 @@ References
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Literal, cast
 
 import numpy as np
@@ -56,10 +57,9 @@ from reportgen.models.arrays import ComplexArray, FloatArray
 __all__ = [
     "Receptance",
     "moving_frame_wavenumber",
-    "winkler_beam_receptance",
-    "winkler_beam_dispersion",
-    "critical_speed",
+    "WinklerBeam",
     "minimum_phase_velocity",
+    "MovingLoad",
     "moving_load_response",
     "power_input",
 ]
@@ -96,24 +96,14 @@ def moving_frame_wavenumber(omega: ArrayLike, load_frequency: float, speed: floa
     return (np.asarray(omega, dtype=float) - float(load_frequency)) / float(speed)
 
 
-def winkler_beam_receptance(
-    xi: ArrayLike,
-    omega: ArrayLike,
-    bending_stiffness: float,
-    mass_per_length: float,
-    foundation_stiffness: float,
-    foundation_damping: float = 0.0,
-) -> ComplexArray:
-    r"""Receptance of an Euler-Bernoulli beam on a viscously damped Winkler foundation (Fryba 1972 [3], ch. 1).
+@dataclass(frozen=True)
+class WinklerBeam:
+    r"""Euler-Bernoulli beam on a viscously damped Winkler foundation, :math:`EIw'''' + m\ddot w + c\dot w + kw = q`.
 
-    :math:`\alpha(\xi, \omega) = 1/(EI\xi^4 - m\omega^2 - j\omega c + k)` for :math:`e^{j(\xi x - \omega t)}`.
+    The model of Mathews 1958 [2] and Fryba 1972 [3], ch. 1 (a rail on continuous pads, no slab).
 
-    Parameters
+    Attributes
     ----------
-    xi : array_like
-        Wavenumber :math:`\xi` [rad/m].
-    omega : array_like
-        Angular frequency :math:`\omega` [rad/s] (broadcast with ``xi``).
     bending_stiffness : float
         :math:`EI` [N m^2].
     mass_per_length : float
@@ -122,69 +112,68 @@ def winkler_beam_receptance(
         Winkler modulus :math:`k` [N/m^2].
     foundation_damping : float
         Viscous foundation damping :math:`c` [N s/m^2].
-
-    Returns
-    -------
-    numpy.ndarray
-        Receptance [m^2/N].
-
-    Examples
-    --------
-    >>> complex(winkler_beam_receptance(1.0, 0.0, 1.0, 1.0, 1.0))
-    (0.5+0j)
     """
-    x = np.asarray(xi, dtype=float)
-    w = np.asarray(omega, dtype=float)
-    d = bending_stiffness * x**4 - mass_per_length * w**2 - 1j * w * foundation_damping + foundation_stiffness
-    return cast(ComplexArray, 1.0 / d)
 
+    bending_stiffness: float
+    mass_per_length: float
+    foundation_stiffness: float
+    foundation_damping: float = 0.0
 
-def winkler_beam_dispersion(xi: ArrayLike, bending_stiffness: float, mass_per_length: float, foundation_stiffness: float) -> FloatArray:
-    r"""Free-wave frequency of the undamped beam on a Winkler foundation, :math:`\omega = \sqrt{(EI\xi^4 + k)/m}`.
+    def receptance(self, xi: ArrayLike, omega: ArrayLike) -> ComplexArray:
+        r"""Receptance :math:`\alpha(\xi, \omega) = 1/(EI\xi^4 - m\omega^2 - j\omega c + k)` [m^2/N] (Fryba 1972 [3]).
 
-    Parameters
-    ----------
-    xi : array_like
-        Wavenumber [rad/m].
-    bending_stiffness : float
-        :math:`EI` [N m^2].
-    mass_per_length : float
-        :math:`m` [kg/m].
-    foundation_stiffness : float
-        :math:`k` [N/m^2].
+        Parameters
+        ----------
+        xi : array_like
+            Wavenumber :math:`\xi` [rad/m] (convention :math:`e^{j(\xi x - \omega t)}`).
+        omega : array_like
+            Angular frequency :math:`\omega` [rad/s] (broadcast with ``xi``).
 
-    Returns
-    -------
-    numpy.ndarray
-        Angular frequency [rad/s].
-    """
-    x = np.asarray(xi, dtype=float)
-    return cast(FloatArray, np.sqrt((bending_stiffness * x**4 + foundation_stiffness) / mass_per_length))
+        Returns
+        -------
+        numpy.ndarray
+            Receptance [m^2/N].
 
+        Examples
+        --------
+        >>> complex(WinklerBeam(1.0, 1.0, 1.0).receptance(1.0, 0.0))
+        (0.5+0j)
+        """
+        x = np.asarray(xi, dtype=float)
+        w = np.asarray(omega, dtype=float)
+        d = self.bending_stiffness * x**4 - self.mass_per_length * w**2 - 1j * w * self.foundation_damping + self.foundation_stiffness
+        return cast(ComplexArray, 1.0 / d)
 
-def critical_speed(bending_stiffness: float, mass_per_length: float, foundation_stiffness: float) -> float:
-    r"""Critical speed of a beam on a Winkler foundation, :math:`c_{cr} = (4kEI/m^2)^{1/4}` (Mathews 1958 [2]).
+    def dispersion(self, xi: ArrayLike) -> FloatArray:
+        r"""Free-wave frequency of the undamped beam, :math:`\omega = \sqrt{(EI\xi^4 + k)/m}` [rad/s].
 
-    Parameters
-    ----------
-    bending_stiffness : float
-        :math:`EI` [N m^2].
-    mass_per_length : float
-        :math:`m` [kg/m].
-    foundation_stiffness : float
-        :math:`k` [N/m^2].
+        Parameters
+        ----------
+        xi : array_like
+            Wavenumber [rad/m].
 
-    Returns
-    -------
-    float
-        :math:`c_{cr}` [m/s].
+        Returns
+        -------
+        numpy.ndarray
+            Angular frequency [rad/s].
+        """
+        x = np.asarray(xi, dtype=float)
+        return cast(FloatArray, np.sqrt((self.bending_stiffness * x**4 + self.foundation_stiffness) / self.mass_per_length))
 
-    Examples
-    --------
-    >>> critical_speed(1.0, 2.0, 16.0)
-    2.0
-    """
-    return float((4.0 * foundation_stiffness * bending_stiffness / mass_per_length**2) ** 0.25)
+    def critical_speed(self) -> float:
+        r"""Critical speed :math:`c_{cr} = (4kEI/m^2)^{1/4}` [m/s] (Mathews 1958 [2]; Fryba 1972 [3], ch. 1).
+
+        Returns
+        -------
+        float
+            :math:`c_{cr}` [m/s].
+
+        Examples
+        --------
+        >>> WinklerBeam(1.0, 2.0, 16.0).critical_speed()
+        2.0
+        """
+        return float((4.0 * self.foundation_stiffness * self.bending_stiffness / self.mass_per_length**2) ** 0.25)
 
 
 def minimum_phase_velocity(
@@ -242,14 +231,31 @@ def _xi_nodes(xi_max: float, n_panels: int, order: int) -> tuple[FloatArray, Flo
     return nodes, weights
 
 
+@dataclass(frozen=True)
+class MovingLoad:
+    r"""A point load :math:`P e^{-j\Omega t}` moving at constant speed :math:`v` (:math:`x = vt`).
+
+    Attributes
+    ----------
+    speed : float
+        :math:`v` [m/s] (0 gives the stationary load).
+    frequency : float
+        :math:`\Omega` [rad/s] (0 for a constant load).
+    amplitude : complex
+        :math:`P` [N] (real for a constant load).
+    """
+
+    speed: float
+    frequency: float = 0.0
+    amplitude: complex = 1.0
+
+
 def moving_load_response(
     receptance: Receptance,
+    load: MovingLoad,
     s: ArrayLike,
-    speed: float,
     *,
     xi_max: float,
-    load_frequency: float = 0.0,
-    amplitude: complex = 1.0,
     n_panels: int = 4000,
     order: int = 16,
     quantity: Literal["displacement", "velocity"] = "displacement",
@@ -265,16 +271,12 @@ def moving_load_response(
     ----------
     receptance : callable
         :math:`\alpha(\xi, \omega)` [m^2/N] of the infinite track (:data:`Receptance`).
+    load : MovingLoad
+        Speed [m/s], frequency [rad/s] and amplitude [N] of the load.
     s : array_like
         Position relative to the load, :math:`s = x - vt` [m] (positive ahead of the load).
-    speed : float
-        Load speed :math:`v` [m/s] (0 gives the stationary load).
     xi_max : float
         Truncation wavenumber of the integral [rad/m] (well beyond the track's free wavenumbers).
-    load_frequency : float
-        :math:`\Omega` [rad/s] of the load :math:`P e^{-j\Omega t}`.
-    amplitude : complex
-        :math:`P` [N].
     n_panels, order : int
         Number of equal quadrature panels on :math:`[-\xi_{max}, \xi_{max}]` and Gauss points per panel.
     quantity : {"displacement", "velocity"}
@@ -286,7 +288,7 @@ def moving_load_response(
         Complex amplitude :math:`W(s)` [m] (or [m/s]) of the factor :math:`e^{-j\Omega t}`.
     """
     xi, weights = _xi_nodes(float(xi_max), int(n_panels), int(order))
-    omega = float(load_frequency) + xi * float(speed)
+    omega = float(load.frequency) + xi * float(load.speed)
     kernel = np.asarray(receptance(xi, omega), dtype=complex) * weights
     if quantity == "velocity":
         kernel = kernel * (-1j * omega)
@@ -296,19 +298,10 @@ def moving_load_response(
     for start in range(0, flat.size, _CHUNK):
         block = flat[start : start + _CHUNK]
         out[start : start + _CHUNK] = np.exp(1j * np.outer(block, xi)) @ kernel
-    return cast(ComplexArray, (complex(amplitude) / (2.0 * np.pi) * out).reshape(pos.shape))
+    return cast(ComplexArray, (complex(load.amplitude) / (2.0 * np.pi) * out).reshape(pos.shape))
 
 
-def power_input(
-    receptance: Receptance,
-    speed: float,
-    *,
-    xi_max: float,
-    load_frequency: float = 0.0,
-    amplitude: complex = 1.0,
-    n_panels: int = 4000,
-    order: int = 16,
-) -> float:
+def power_input(receptance: Receptance, load: MovingLoad, *, xi_max: float, **quadrature: int) -> float:
     r"""Time-averaged power put into the track by a moving load (module docstring).
 
     :math:`\bar\Pi = \tfrac12\mathrm{Re}(\bar P\,V(0))` for :math:`\Omega \ne 0`, :math:`P\,V(0)` for
@@ -319,32 +312,18 @@ def power_input(
     ----------
     receptance : callable
         :math:`\alpha(\xi, \omega)` [m^2/N].
-    speed : float
-        Load speed [m/s].
+    load : MovingLoad
+        The load.
     xi_max : float
         Truncation wavenumber [rad/m].
-    load_frequency : float
-        :math:`\Omega` [rad/s].
-    amplitude : complex
-        :math:`P` [N] (real for :math:`\Omega = 0`).
-    n_panels, order : int
-        Quadrature as :func:`moving_load_response`.
+    **quadrature : int
+        ``n_panels``, ``order`` as :func:`moving_load_response`.
 
     Returns
     -------
     float
         Power [W].
     """
-    v0 = moving_load_response(
-        receptance,
-        np.zeros(1),
-        speed,
-        xi_max=xi_max,
-        load_frequency=load_frequency,
-        amplitude=amplitude,
-        n_panels=n_panels,
-        order=order,
-        quantity="velocity",
-    )[0]
-    factor = 1.0 if float(load_frequency) == 0.0 else 0.5
-    return float(factor * (np.conj(complex(amplitude)) * v0).real)
+    v0 = moving_load_response(receptance, load, np.zeros(1), xi_max=xi_max, quantity="velocity", **quadrature)[0]
+    factor = 1.0 if float(load.frequency) == 0.0 else 0.5
+    return float(factor * (np.conj(complex(load.amplitude)) * v0).real)

@@ -20,13 +20,12 @@ import numpy as np
 import pytest
 
 from reportgen.models.moving_load import (
-    critical_speed,
+    MovingLoad,
+    WinklerBeam,
     minimum_phase_velocity,
     moving_frame_wavenumber,
     moving_load_response,
     power_input,
-    winkler_beam_dispersion,
-    winkler_beam_receptance,
 )
 
 # rail-like beam on pads: UIC60-like EI and mass, a soft Winkler support
@@ -38,7 +37,7 @@ XI_MAX = 400.0 * LAM
 
 
 def _receptance(c: float):
-    return lambda xi, w: winkler_beam_receptance(xi, w, EI, M, K, c)
+    return WinklerBeam(EI, M, K, c).receptance
 
 
 def _residue_terms(v: float, omega_load: float, c: float, p: float = 1.0):
@@ -79,7 +78,7 @@ def test_stationary_load_is_hetenyi():
     # Hetényi 1946, §2: static point load on an undamped Winkler beam (speed 0, Ω = 0)
     x = np.linspace(-6.0, 6.0, 49)
     expected = LAM / (2.0 * K) * np.exp(-LAM * np.abs(x)) * (np.cos(LAM * x) + np.sin(LAM * np.abs(x)))
-    got = moving_load_response(_receptance(0.0), x, 0.0, xi_max=XI_MAX)
+    got = moving_load_response(_receptance(0.0), MovingLoad(0.0), x, xi_max=XI_MAX)
     np.testing.assert_allclose(got.real, expected, rtol=0, atol=1e-7 * expected.max())
     assert np.max(np.abs(got.imag)) < 1e-7 * expected.max()
 
@@ -90,7 +89,7 @@ def test_undamped_subcritical_load_against_residues_and_symmetric():
     v = 0.5 * C_CR
     s = np.linspace(-8.0, 8.0, 65)
     expected = _residue_field(s, v, 0.0, 0.0)
-    got = moving_load_response(_receptance(0.0), s, v, xi_max=XI_MAX)
+    got = moving_load_response(_receptance(0.0), MovingLoad(v), s, xi_max=XI_MAX)
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6 * np.abs(expected).max())
     np.testing.assert_allclose(got.real, got.real[::-1], rtol=0, atol=1e-6 * np.abs(expected).max())
 
@@ -101,7 +100,7 @@ def test_damped_constant_load_against_residues(fraction):
     v = fraction * C_CR
     s = np.linspace(-10.0, 10.0, 81)
     expected = _residue_field(s, v, 0.0, C10)
-    got = moving_load_response(_receptance(C10), s, v, xi_max=XI_MAX)
+    got = moving_load_response(_receptance(C10), MovingLoad(v), s, xi_max=XI_MAX)
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6 * np.abs(expected).max())
 
 
@@ -112,7 +111,7 @@ def test_harmonic_moving_load_against_residues(omega_load):
     for velocity in (False, True):
         expected = _residue_field(s, 50.0, omega_load, C10, velocity)
         got = moving_load_response(
-            _receptance(C10), s, 50.0, xi_max=XI_MAX, load_frequency=omega_load, quantity="velocity" if velocity else "displacement"
+            _receptance(C10), MovingLoad(50.0, omega_load), s, xi_max=XI_MAX, quantity="velocity" if velocity else "displacement"
         )
         np.testing.assert_allclose(got, expected, rtol=0, atol=1e-6 * np.abs(expected).max())
 
@@ -123,7 +122,7 @@ def test_harmonic_moving_load_against_residues(omega_load):
 def test_energy_balance_power_input_equals_dissipation(v, omega_load, p):
     # the power of the load (force x material velocity under it, from the wavenumber integral) equals the power
     # dissipated in the viscous foundation, c ∫ <(∂w/∂t)^2> ds, from the residue closed form (issue 9: 1e-4)
-    pin = power_input(_receptance(C10), v, xi_max=XI_MAX, load_frequency=omega_load, amplitude=p)
+    pin = power_input(_receptance(C10), MovingLoad(v, omega_load, p), xi_max=XI_MAX)
     factor = 1.0 if omega_load == 0.0 else 0.5  # time average of a harmonic field
     dissipated = factor * p**2 * _residue_dissipation(v, omega_load, C10)
     assert pin > 0.0
@@ -131,7 +130,7 @@ def test_energy_balance_power_input_equals_dissipation(v, omega_load, p):
 
 
 def test_critical_speed_closed_form_and_quartic():
-    assert critical_speed(EI, M, K) == pytest.approx(C_CR, rel=1e-15)
+    assert WinklerBeam(EI, M, K, C10).critical_speed() == pytest.approx(C_CR, rel=1e-15)
     # Mathews 1958: the undamped moving-frame quartic EI ξ^4 − m v^2 ξ^2 + k has real roots iff v > c_cr
     for fraction, has_real in ((0.999, False), (1.001, True)):
         roots = np.roots([EI, 0.0, -M * (fraction * C_CR) ** 2, 0.0, K])
@@ -140,7 +139,7 @@ def test_critical_speed_closed_form_and_quartic():
 
 def test_minimum_phase_velocity_is_the_critical_speed():
     # min ω(ξ)/ξ of ω^2 = (EI ξ^4 + k)/m equals (4kEI/m^2)^{1/4}, at ξ = (k/EI)^{1/4} (minimise by hand)
-    c_min, xi_at = minimum_phase_velocity(lambda x: winkler_beam_dispersion(x, EI, M, K), 1e-3, 1e3)
+    c_min, xi_at = minimum_phase_velocity(lambda x: WinklerBeam(EI, M, K).dispersion(x), 1e-3, 1e3)
     assert c_min == pytest.approx(C_CR, rel=1e-9)
     assert xi_at == pytest.approx((K / EI) ** 0.25, rel=1e-4)
 
@@ -148,7 +147,7 @@ def test_minimum_phase_velocity_is_the_critical_speed():
 def test_minimum_phase_velocity_takes_the_lowest_branch():
     # two branches: the beam's and a non-dispersive one at 300 m/s (< c_cr): the minimum is 300 m/s
     def branches(x):
-        return np.stack([winkler_beam_dispersion(x, EI, M, K), 300.0 * x])
+        return np.stack([WinklerBeam(EI, M, K).dispersion(x), 300.0 * x])
 
     c_min, _ = minimum_phase_velocity(branches, 1e-3, 1e3)
     assert c_min == pytest.approx(300.0, rel=1e-9)
