@@ -5,6 +5,7 @@ import dataclasses
 import numpy as np
 import pytest
 from scipy.integrate import quad
+from scipy.linalg import eigh
 
 from reportgen.models import rail as rl
 from reportgen.models import slab_exact as se
@@ -129,11 +130,40 @@ def test_receptance_and_impedance_case1(case1):
 
 def test_coincidence(case1, case2):
     # §2.6.1: case 1 no coincidence; case 2 (D x 1.4) coincidence "at ~200 Hz";
-    # hand estimate from omega_r^2 = omega_1^2 with gamma = 0: 204.5 Hz.
+    # (with gamma = 0, psi = 1 and the fastener term K_r/(rho_s L) kept, the hand estimate is 204.07 Hz)
     assert se.coincidence_frequencies(*case1, 500.0).size == 0
     fc = se.coincidence_frequencies(*case2, 500.0)
     assert fc.size == 1 and 200.0 < fc[0] < 210.0
-    assert fc[0] == pytest.approx(206.13, abs=0.05)
+    # Closed form with gamma = 0 (translation mode uniform, psi = 1, lambda = k^4) and the fastener
+    # term K_r psi^2/L dropped: (D/rho_s - EI/rho_r) k^4 = omega_or^2 - omega_os^2 -> 205.88 Hz.
+    rail, slab = case2
+    a = slab.bending_stiffness / slab.mass_per_area - rail.bending_stiffness / rail.mass_per_length
+    k4 = (rail.fastener_stiffness / rail.mass_per_length - slab.support_stiffness / slab.mass_per_area) / a
+    f_closed = np.sqrt((rail.bending_stiffness * k4 + rail.fastener_stiffness) / rail.mass_per_length) / (2 * np.pi)
+    assert f_closed == pytest.approx(205.88, abs=0.005)
+    # The exact crossing (eq. C.16) is 0.25 Hz higher because at k ~ 1.98 rad/m the free-edge
+    # translation mode is not uniform: its gamma_0^4 is slightly negative (-0.095 m^-4: the Poisson
+    # edge term softens it, D gamma^4/rho_s ~ -1.0e4 rad^2/s^2) while psi_0(y0)^2 = 0.976 keeps the
+    # fastener term K_r psi^2/L/rho_s ~ +0.88e4; net -1.6e3 rad^2/s^2 lowers the slab curve and moves
+    # the crossing up. Re-derived here from the test's own FE strip (tests/models/test_slab_exact_reference):
+    # the crossing of the rail curve with its translation mode must equal the package's to 0.01 Hz.
+    from scipy.optimize import brentq
+
+    from tests.models.test_slab_exact_reference import DirectStrip
+
+    strip = DirectStrip(rail, slab)
+    m, kk = strip.M[1:, 1:], strip.slab_stiffness
+
+    def mismatch(k):
+        lam, vec = eigh(kk(k)[1:, 1:], m)  # lowest = translation mode, D lambda_0 [N/m^3]
+        psi2 = vec[strip.seat - 1, 0] ** 2 * slab.width  # normalised int psi^2 = L
+        w1 = (lam[0] + slab.support_stiffness + rail.fastener_stiffness * psi2 / slab.width) / slab.mass_per_area
+        return (rail.bending_stiffness * k**4 + rail.fastener_stiffness) / rail.mass_per_length - w1
+
+    kc = brentq(mismatch, 1.8, 2.2, xtol=1e-12)
+    f_fe = np.sqrt((rail.bending_stiffness * kc**4 + rail.fastener_stiffness) / rail.mass_per_length) / (2 * np.pi)
+    assert fc[0] == pytest.approx(f_fe, abs=0.01)
+    assert 0.1 < fc[0] - f_closed < 0.5
     # the rocking mode (omitted by the report) does cross the rail curve in both cases
     assert se.coincidence_frequencies(*case1, 500.0, mode=1)[0] == pytest.approx(155.8, abs=0.2)
 
@@ -172,7 +202,15 @@ def test_coupled_dispersion_avoided_crossing_case2(case2):
     gap = d.coupled[:, 1] - d.coupled[:, 0]
     i = np.argmin(gap)
     assert 200 < d.coupled[i, 0] / (2 * np.pi) < 210
-    assert 3 < gap[i] / (2 * np.pi) < 12
+    # Was 3-12 Hz (a factor-4 window around 7 Hz). Two-oscillator closed form: rail (rho_r) and the
+    # translation mode (modal mass rho_s L, psi_0(y0) = 0.988 at k ~ 1.98) coupled by -K_r psi; at the
+    # crossing omega_c the branches split by sqrt(w_c^2 + c) - sqrt(w_c^2 - c), c = K_r psi/sqrt(rho_r rho_s L):
+    # 7.23 Hz. Measured 7.13 Hz (the other modes, mainly rocking with psi_1(y0) = -0.89, and the 0.001 rad/m
+    # k step); 3 % bound.
+    wc = 2 * np.pi * 206.13
+    c = rail.fastener_stiffness * 0.988 / np.sqrt(rail.mass_per_length * slab.mass_per_area * slab.width)
+    split = (np.sqrt(wc**2 + c) - np.sqrt(wc**2 - c)) / (2 * np.pi)
+    assert gap[i] / (2 * np.pi) == pytest.approx(split, rel=0.03)
 
 
 def test_wavenumber_response_parseval_and_table_interpolation(case1):
