@@ -107,10 +107,17 @@ def test_killed_run_leaves_no_half_report(tmp_path):
     )
     time.sleep(1.0)
     proc.send_signal(signal.SIGTERM)
-    proc.wait()
-    if proc.returncode != 0:
+    _, err = proc.communicate()
+    # cli.main turns SIGTERM into KeyboardInterrupt -> exit 130 (128 + SIGINT, the shell convention
+    # cli.py uses for an interrupted run); 0 only if the run had already finished: then the report is
+    # complete (the same files as the first run). Either way no temporary directory is left.
+    assert proc.returncode in (0, 130), (proc.returncode, err)
+    if proc.returncode == 130:
+        assert b"interrupted; nothing was written" in err
         assert not (tmp_path / "new").exists()
-        assert not [p for p in tmp_path.iterdir() if p.name.startswith(".new.tmp-")]
+    else:
+        assert sorted(_digest(tmp_path / "new")) == sorted(before)
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".new.tmp-")]
 
 
 def test_refuses_to_replace_foreign_directory(tmp_path):

@@ -89,7 +89,10 @@ def test_coincidence(case1, case2):
     assert case1["derived"]["coincidence_hz"] == []
     assert case1["derived"]["coincidence_hz_1975"] is None
     c = case2["derived"]["coincidence_hz"]
-    assert len(c) == 1 and 195 < c[0] < 215
+    # Was 195-215 Hz. The gamma = 0 closed form above gives 205.88 Hz; the exact crossing is 0.25 Hz
+    # higher (the free-edge translation mode is not uniform at k ~ 1.98 rad/m: explained and re-derived
+    # in tests/models/test_slab_exact.py::test_coincidence); 0.5 Hz bound.
+    assert len(c) == 1 and c[0] == pytest.approx(205.88, abs=0.5)
     assert case2["derived"]["coincidence_hz_1975"] == pytest.approx(c[0], rel=0.03)
     chk = {x["id"]: x for x in case2["checks"]}["coincidence"]
     assert chk["passed"] is False and "206" in chk["reason"]
@@ -131,7 +134,10 @@ def test_excitation_velocity_source(case1):
     expected = np.array(s["integrated_force_exact_db"]) + 10 * np.log10((2 * np.pi * f) ** 2 * z2 / (60 * FT))
     np.testing.assert_allclose(e["spectra"]["pi_f_over_phi_db"], expected, atol=1e-9)
     # the roughness table covers k = 2 pi f / S for lambda = 0.4 m .. 3.15 mm: f from S/0.4 m up
-    assert e["covered_hz"][0] == pytest.approx(60 * FT / 0.4, rel=0.15)
+    # Was rel=0.15. covered_hz[0] is the first point of the scenario's log grid (400 points, 1-500 Hz, step
+    # ratio 500^(1/399) = 1.0157) at or above S/lambda_max: it lies in [S/0.4 m, 1.0157 S/0.4 m].
+    step = 500.0 ** (1 / 399)
+    assert 60 * FT / 0.4 * (1 - 1e-12) <= e["covered_hz"][0] <= 60 * FT / 0.4 * step * (1 + 1e-12)
 
 
 def test_design_checks():
