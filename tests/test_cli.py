@@ -110,10 +110,14 @@ def test_killed_run_leaves_no_half_report(tmp_path):
     _, err = proc.communicate()
     # cli.main turns SIGTERM into KeyboardInterrupt -> exit 130 (128 + SIGINT, the shell convention
     # cli.py uses for an interrupted run); 0 only if the run had already finished: then the report is
-    # complete (the same files as the first run). Either way no temporary directory is left.
-    assert proc.returncode in (0, 130), (proc.returncode, err)
+    # complete (the same files as the first run); -SIGTERM only if the signal came before cli.main
+    # installed its handler (a slow start on a loaded machine): then nothing was begun. Either way
+    # no temporary directory is left.
+    assert proc.returncode in (0, 130, -signal.SIGTERM), (proc.returncode, err)
     if proc.returncode == 130:
         assert b"interrupted; nothing was written" in err
+        assert not (tmp_path / "new").exists()
+    elif proc.returncode == -signal.SIGTERM:
         assert not (tmp_path / "new").exists()
     else:
         assert sorted(_digest(tmp_path / "new")) == sorted(before)
