@@ -129,9 +129,10 @@ _SI_DIMENSION_UNITS = {
 def registry() -> pint.UnitRegistry:
     """The project's unit registry (pint defaults: ``lb`` = pound-mass).
 
-    pint caches its parsed default definitions in the user's cache folder (keyed by their
-    content), which makes a warm ``reportgen validate`` four times faster to start."""
-    return pint.UnitRegistry(cache_folder=":auto:")
+    No ``cache_folder``: pint's on-disk cache of parsed definitions lives in the user's cache
+    folder and records the absolute path of the pint installation that wrote it, so another
+    checkout (or a deleted virtual environment) then fails with FileNotFoundError."""
+    return pint.UnitRegistry()
 
 
 def _describe_dimension(q: pint.Quantity) -> str:

@@ -245,3 +245,10 @@ def test_file_size_cap(tmp_path):
         with pytest.raises(scn.ScenarioError) as exc:
             call()
         assert (exc.value.line, exc.value.col) == (1, 1) and "file too large" in exc.value.message
+
+
+def test_unit_registry_keeps_no_disk_cache():
+    # pint's on-disk definition cache records the absolute path of the pint installation that
+    # wrote it; a second checkout sharing ~/.cache/pint then failed every load with
+    # FileNotFoundError (found on a fresh clone). The registry must not use one.
+    assert units.registry().cache_folder is None
