@@ -494,11 +494,6 @@ class Limits(StrictModel):
     target_resonance: Frequency | None = Field(default=None, description="report the mass per length that tunes the supports to it (§4)")
 
 
-class FieldPassby(StrictModel):
-    label: str = ""
-    speed: Speed
-
-
 class FieldData(StrictModel):
     """Values a field study reports (quoted, never invented); used by field-case reports."""
 

@@ -141,8 +141,7 @@ def _tie_section(tr: FloatingTiesTrack) -> TieSection:
 def mass_per_area(tr: FloatingSlabTrack | FloatingTiesTrack) -> float:
     """rho_s [kg/m^2] of the floating element: the slab's, or the ties smeared (§2.10, ``ties_1975.smear_ties``)."""
     if isinstance(tr, FloatingTiesTrack):
-        t = tr.ties
-        return ties_1975.smear_ties(t.length.si, t.spacing.si, t.mass_si, t.bending_stiffness_si)[0]
+        return _tie_section(tr).mass_per_area
     return tr.slab.mass_per_area_si
 
 

@@ -12,9 +12,6 @@ from reportgen.analysis.common import as_list, sdof_transmissibility
 from reportgen.analysis.parts import DesignParts, SupportDamping
 from reportgen.models import bands, sdof
 
-#: §4 of the 1975 report: "the resonance frequency ... in the range 8 to 25 Hz".
-RESONANCE_RANGE_HZ = checks.RESONANCE_RANGE_HZ
-
 #: Frequencies (Hz) at which the design summary quotes the SDOF insertion loss.
 SUMMARY_FREQUENCIES_HZ = (8.0, 16.0, 31.5, 63.0, 125.0, 250.0)
 

@@ -29,10 +29,6 @@ def _two_panels(fig_id: str, draw, figsize=(6.4, 3.6)) -> str:
         return figmod.to_svg(f, fig_id)
 
 
-def _slug(name: str) -> str:
-    return name.replace(",", "_").replace('"', "_")
-
-
 def sdof_overlay(r: dict) -> Figure:
     ds = r["designs"]
     fig = Figure(

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import matplotlib.pyplot as plt
 import numpy as np
 
-from reportgen.analysis.sdof import RESONANCE_RANGE_HZ
+from reportgen.analysis.checks import RESONANCE_RANGE_HZ
 from reportgen.report.figure_base import (
     DESIGN_COLOR,
     FAMILY_CMAP,

@@ -453,7 +453,7 @@ def _evaluate(task: dict[str, Any]) -> dict[str, Any]:
 
 def constraint_margins(sc: Any, r: dict[str, Any]) -> dict[str, Any]:
     """Design checks as signed margins (>= 0 passes) where the check has a number."""
-    from reportgen.analysis.sdof import RESONANCE_RANGE_HZ
+    from reportgen.analysis.checks import RESONANCE_RANGE_HZ
 
     out = {}
     for c in r["checks"]:

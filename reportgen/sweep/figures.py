@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from reportgen.analysis.sdof import RESONANCE_RANGE_HZ
+from reportgen.analysis.checks import RESONANCE_RANGE_HZ
 from reportgen.report.figures import DESIGN_COLOR, Figure, Series, place, render
 
 BAND_COLOR = "#2e86c1"
